@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.18)
+project(CGAL_Head_features VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  # CGAL's targets set no build type; an empty one means no -O and every assertion on
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HF_BUILD_TESTS "Build the test suite" ON)
+option(HF_BUILD_EXAMPLES "Build the example programs" ON)
+option(HF_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+include(CGAL_Eigen3_support)
+find_package(Boost 1.74 REQUIRED)
+
+# ---- the module: header-only, an INTERFACE target ----
+add_library(CGAL_Head_features INTERFACE)
+add_library(CGAL_Head_features::CGAL_Head_features ALIAS CGAL_Head_features)
+target_include_directories(CGAL_Head_features INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(CGAL_Head_features INTERFACE CGAL::CGAL CGAL::Eigen3_support Boost::boost)
+target_compile_features(CGAL_Head_features INTERFACE cxx_std_17)
+
+set(HF_WARNINGS -Wall -Wextra -Wpedantic)
+
+# ---- tools: CLI, registry, rendering (non-template code) ----
+add_subdirectory(src)
+if(HF_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(HF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+
+# ---- install and package config, so that find_package(CGAL_Head_features) works ----
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/CGAL_Head_features DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS CGAL_Head_features EXPORT CGAL_Head_featuresTargets)
+install(EXPORT CGAL_Head_featuresTargets NAMESPACE CGAL_Head_features::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_Head_features)
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Head_featuresConfig.cmake CONTENT [[
+include(CMakeFindDependencyMacro)
+find_dependency(CGAL 5.5)
+find_dependency(Eigen3 3.4 NO_MODULE)
+include(CGAL_Eigen3_support)
+find_dependency(Boost 1.74)
+include("${CMAKE_CURRENT_LIST_DIR}/CGAL_Head_featuresTargets.cmake")
+]] @ONLY)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/CGAL_Head_featuresConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Head_featuresConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Head_featuresConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_Head_features)

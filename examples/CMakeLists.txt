@@ -1,0 +1,14 @@
+# One program per feature, examples/<feature>_example.cpp; each is also a CTest smoke test
+# (run without arguments, it generates or finds its own input).
+file(GLOB HF_EXAMPLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_example.cpp)
+foreach(source ${HF_EXAMPLE_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE CGAL_Head_features_tools)
+  target_compile_options(${name} PRIVATE ${HF_WARNINGS})
+  target_compile_definitions(${name} PRIVATE HF_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/.samples")
+  if(HF_BUILD_TESTS)
+    add_test(NAME example.${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(example.${name} PROPERTIES TIMEOUT 600)
+  endif()
+endforeach()

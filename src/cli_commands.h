@@ -1,0 +1,29 @@
+// Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_HEAD_FEATURES_SRC_CLI_COMMANDS_H
+#define CGAL_HEAD_FEATURES_SRC_CLI_COMMANDS_H
+
+// The subcommands of `head_features`; each takes the arguments after its name, may throw the
+// exceptions of cli_common.h / exceptions.h, and returns an exit code.
+
+#include <string>
+#include <vector>
+
+namespace CGAL_Head_features {
+namespace cli {
+
+struct Command {
+  const char* name;
+  const char* summary;
+  int (*run)(const std::vector<std::string>& args);
+};
+
+/// every subcommand, in the order `head_features --help` lists them.
+const std::vector<Command>& commands();
+
+
+// subcommand entry points: add one declaration per subcommand here
+
+} // namespace cli
+} // namespace CGAL_Head_features
+
+#endif

@@ -1,0 +1,148 @@
+// Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
+#include "cli_common.h"
+
+#include <CGAL_Head_features/exceptions.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+namespace CGAL_Head_features {
+namespace cli {
+
+Arguments::Arguments(const std::vector<std::string>& args, const std::vector<Flag>& flags)
+{
+  auto find_flag = [&flags](const std::string& name) -> const Flag* {
+    if(name == "help" || name == "h") {
+      static const Flag help{"help", false, false, "show this help"};
+      return &help;
+    }
+    for(const Flag& f : flags)
+      if(f.name == name) return &f;
+    return nullptr;
+  };
+  for(std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if(a.size() > 1 && a[0] == '-' && !(a.size() > 1 && (std::isdigit(static_cast<unsigned char>(a[1])) || a[1] == '.'))) {
+      std::string name = a.substr(a[1] == '-' ? 2 : 1);
+      std::optional<std::string> inline_value;
+      if(const auto eq = name.find('='); eq != std::string::npos) {
+        inline_value = name.substr(eq + 1);
+        name = name.substr(0, eq);
+      }
+      const Flag* flag = find_flag(name);
+      if(!flag) throw Usage_error("unknown option '" + a + "' (see --help)");
+      if(!flag->repeatable && values_.count(flag->name)) throw Usage_error("option --" + flag->name + " given twice");
+      if(flag->takes_value) {
+        if(inline_value) values_.emplace(flag->name, *inline_value);
+        else if(i + 1 < args.size()) values_.emplace(flag->name, args[++i]);
+        else throw Usage_error("option --" + flag->name + " needs a value");
+      } else {
+        if(inline_value) throw Usage_error("option --" + flag->name + " takes no value");
+        values_.emplace(flag->name, "");
+      }
+    } else {
+      positional_.push_back(a);
+    }
+  }
+}
+
+std::optional<std::string> Arguments::get(const std::string& name) const
+{
+  const auto it = values_.find(name);
+  if(it == values_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string Arguments::get_or(const std::string& name, const std::string& fallback) const
+{
+  return get(name).value_or(fallback);
+}
+
+std::vector<std::string> Arguments::get_all(const std::string& name) const
+{
+  std::vector<std::string> all;
+  const auto [first, last] = values_.equal_range(name);
+  for(auto it = first; it != last; ++it) all.push_back(it->second);
+  return all;
+}
+
+double Arguments::get_number(const std::string& name, double fallback) const
+{
+  const auto text = get(name);
+  if(!text) return fallback;
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text->c_str(), &end);
+  if(text->empty() || *end != '\0' || errno != 0 || !std::isfinite(value))
+    throw Usage_error("option --" + name + " expects a number, got '" + *text + "'");
+  return value;
+}
+
+std::string help_text(const std::string& usage, const std::string& summary, const std::vector<Flag>& flags)
+{
+  std::ostringstream out;
+  out << "usage: " << usage << "\n\n" << summary << "\n\noptions:\n";
+  for(const Flag& f : flags) {
+    std::string left = (f.name.size() == 1 ? "-" : "--") + f.name + (f.takes_value ? " VALUE" : "");
+    out << "  " << left;
+    for(std::size_t i = left.size(); i < 26; ++i) out << ' ';
+    out << ' ' << f.help << '\n';
+  }
+  out << "  --help                     show this help\n";
+  return out.str();
+}
+
+Progress::Progress(bool quiet) : active_(!quiet && isatty(STDERR_FILENO)) {}
+
+void Progress::step(const std::string& what)
+{
+  if(!active_) return;
+  std::cerr << "\r\033[K" << what << " ..." << std::flush;
+  open_ = true;
+}
+
+void Progress::done()
+{
+  if(active_ && open_) std::cerr << "\r\033[K" << std::flush;
+  open_ = false;
+}
+
+std::string required_input(const Arguments& args, const std::string& command)
+{
+  if(args.positional().empty()) throw Usage_error(command + ": missing input file (see --help)");
+  if(args.positional().size() > 1) throw Usage_error(command + ": unexpected argument '" + args.positional()[1] + "'");
+  return args.positional().front();
+}
+
+int run_guarded(const std::string& command, int (*body)(const std::vector<std::string>&),
+                const std::vector<std::string>& args)
+{
+  try {
+    return body(args);
+  } catch(const Usage_error& e) {
+    std::cerr << "head_features " << command << ": " << e.what() << "\n";
+    return exit_usage;
+  } catch(const Io_error& e) {
+    std::cerr << "head_features " << command << ": " << e.what() << "\n";
+    return exit_bad_input;
+  } catch(const Invalid_input& e) {
+    std::cerr << "head_features " << command << ": " << e.what() << "\n";
+    return exit_bad_input;
+  } catch(const Task_failed& e) {
+    std::cerr << "head_features " << command << ": " << e.what() << "\n";
+    return exit_task_failed;
+  } catch(const std::bad_alloc&) {
+    std::cerr << "head_features " << command << ": out of memory\n";
+    return exit_task_failed;
+  } catch(const std::exception& e) {
+    std::cerr << "head_features " << command << ": internal error: " << e.what() << "\n";
+    return exit_task_failed;
+  }
+}
+
+} // namespace cli
+} // namespace CGAL_Head_features

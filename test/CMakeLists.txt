@@ -1,0 +1,45 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+get_filename_component(HF_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
+set(HF_COMMON_DEFINITIONS
+  HF_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  HF_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/.samples"
+  HF_SHARED_DATA_DIR="${HF_SHARED_DATA_DIR}"
+  HF_CLI_PATH="$<TARGET_FILE:head_features>")
+
+# One executable per test_*.cpp; each links the tools library and gtest_main.
+file(GLOB HF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(source ${HF_TEST_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE CGAL_Head_features_tools GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE ${HF_COMMON_DEFINITIONS})
+  target_compile_options(${name} PRIVATE ${HF_WARNINGS})
+  add_dependencies(${name} head_features)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
+
+# A downstream project configured against the installed package and built.
+add_test(NAME DownstreamFindPackage
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DBUILD_DIR=${CMAKE_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run_downstream_test.cmake)
+set_tests_properties(DownstreamFindPackage PROPERTIES TIMEOUT 600)
+
+if(HF_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    file(GLOB HF_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/*.cpp)
+    foreach(source ${HF_BENCH_SOURCES})
+      get_filename_component(name ${source} NAME_WE)
+      add_executable(${name} ${source})
+      target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+      target_link_libraries(${name} PRIVATE CGAL_Head_features_tools benchmark::benchmark)
+    endforeach()
+  endif()
+endif()

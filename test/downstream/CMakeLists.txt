@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.18)
+project(downstream_of_CGAL_Head_features CXX)
+find_package(CGAL_Head_features 0.1 REQUIRED)
+add_executable(downstream_meyer downstream_meyer.cpp)
+target_link_libraries(downstream_meyer PRIVATE CGAL_Head_features::CGAL_Head_features)
