@@ -318,6 +318,54 @@ std::vector<Exact_curvature> make_ellipsoid(double a, double b, double c, unsign
   return exact;
 }
 
+/// a sphere of radius `radius` with irregular one-rings: the icosphere of `make_icosphere()` with
+/// every vertex moved tangentially, uniformly in a disc of radius jitter/2 of its mean incident edge
+/// length (fixed `seed`), then projected back. Connectivity is kept; for jitter <= 0.5 no triangle
+/// flips, since a vertex moves at most a quarter edge and an equilateral height is 0.87 edge.
+template <class Mesh>
+std::vector<Exact_curvature> make_jittered_icosphere(double radius, unsigned levels, double jitter,
+                                                     unsigned seed, Mesh& mesh)
+{
+  using Point = typename Mesh::Point;
+  auto exact = make_icosphere(radius, levels, mesh);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::array<double, 3>> moved;
+  for(auto v : vertices(mesh)) {
+    const Point& p = mesh.point(v);
+    const std::array<double, 3> x{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    double edge_sum = 0;
+    std::size_t degree = 0;
+    for(auto h : CGAL::halfedges_around_target(v, mesh)) {
+      edge_sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(p, mesh.point(source(h, mesh)))));
+      ++degree;
+    }
+    // a tangent basis (t1, t2) at x: cross x with the coordinate axis least aligned with it
+    const int axis = std::fabs(x[0]) < std::fabs(x[1]) ? (std::fabs(x[0]) < std::fabs(x[2]) ? 0 : 2)
+                                                        : (std::fabs(x[1]) < std::fabs(x[2]) ? 1 : 2);
+    std::array<double, 3> e{0, 0, 0};
+    e[axis] = 1;
+    std::array<double, 3> t1{x[1] * e[2] - x[2] * e[1], x[2] * e[0] - x[0] * e[2], x[0] * e[1] - x[1] * e[0]};
+    const double l1 = std::sqrt(t1[0] * t1[0] + t1[1] * t1[1] + t1[2] * t1[2]);
+    for(double& c : t1) c /= l1;
+    std::array<double, 3> t2{(x[1] * t1[2] - x[2] * t1[1]) / radius, (x[2] * t1[0] - x[0] * t1[2]) / radius,
+                             (x[0] * t1[1] - x[1] * t1[0]) / radius};
+    // sqrt of a uniform variate: uniform density over the disc, not clustered at its centre
+    const double rho = 0.5 * jitter * (degree ? edge_sum / degree : 0) * std::sqrt(unit(rng));
+    const double phi = 2 * M_PI * unit(rng);
+    std::array<double, 3> q;
+    for(int i = 0; i < 3; ++i) q[i] = x[i] + rho * (std::cos(phi) * t1[i] + std::sin(phi) * t2[i]);
+    const double s = radius / std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+    moved.push_back({s * q[0], s * q[1], s * q[2]});
+  }
+  std::size_t i = 0;
+  for(auto v : vertices(mesh)) {
+    mesh.point(v) = Point(moved[i][0], moved[i][1], moved[i][2]);
+    ++i;
+  }
+  return exact;
+}
+
 } // namespace study
 } // namespace CGAL_Head_features
 
