@@ -7,6 +7,10 @@ namespace cli {
 const std::vector<Command>& commands()
 {
   static const std::vector<Command> table{
+    {"compare", "compare the curvature estimators on analytic surfaces (the study)", &run_compare},
+    {"render", "draw a PLY mesh coloured by a vertex property (and landmarks) into a PNG", &run_render},
+    {"curvature", "per-vertex curvature of a mesh, as PLY properties and CSV", &run_curvature_command},
+    {"select", "threshold an evaluation and apply k-ring morphology", &run_select_command},
     // subcommands: add one line per subcommand here
   };
   return table;

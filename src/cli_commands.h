@@ -21,6 +21,10 @@ struct Command {
 const std::vector<Command>& commands();
 
 
+int run_compare(const std::vector<std::string>& args);  // cli_compare.cpp
+int run_render(const std::vector<std::string>& args);  // cli_render.cpp
+int run_curvature_command(const std::vector<std::string>& args);
+int run_select_command(const std::vector<std::string>& args);
 // subcommand entry points: add one declaration per subcommand here
 
 } // namespace cli
