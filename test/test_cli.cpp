@@ -1,0 +1,179 @@
+// End-to-end runs of the `head_features` tool: outputs exist, parse back and have the right
+// counts; bad input exits 2 with one line on stderr; usage errors exit 1; inputs are never
+// overwritten.
+#include <CGAL_Head_features/Estimator_registry.h>
+
+#include <CGAL/Surface_mesh/IO/PLY.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+namespace HF = CGAL_Head_features;
+
+namespace {
+
+struct Cli_run {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+fs::path scratch()
+{
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("hf_cli_test_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+std::string read_text(const fs::path& p)
+{
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Cli_run run(const std::string& arguments)
+{
+  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
+  const std::string command = std::string(HF_CLI_PATH) + " " + arguments + " > " + out.string() + " 2> " + err.string() + " < /dev/null";
+  const int status = std::system(command.c_str());
+  Cli_run r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_text(out);
+  r.err = read_text(err);
+  return r;
+}
+
+std::size_t line_count(const std::string& text)
+{
+  std::size_t n = 0;
+  for(char c : text) n += (c == '\n');
+  return n;
+}
+
+fs::path sample_head()
+{
+  return fs::path(HF_SAMPLES_DIR) / "mannequin-devil.off";
+}
+
+void write_text(const fs::path& p, const std::string& text)
+{
+  std::ofstream(p) << text;
+}
+
+} // namespace
+
+TEST(Cli, CurvatureOnSampleHeadWritesPlyAndCsv)
+{
+  if(!fs::exists(sample_head())) GTEST_SKIP() << "sample head missing: run ./setup.sh samples";
+  const fs::path ply = scratch() / "devil_curvature.ply", csv = scratch() / "devil_curvature.csv";
+  const Cli_run r = run("curvature " + sample_head().string() + " --method meyer --quantity mean -o " + ply.string() +
+                    " --csv " + csv.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  HF::Mesh mesh;
+  std::ifstream in(ply, std::ios::binary);
+  ASSERT_TRUE(CGAL::IO::read_PLY(in, mesh));
+  EXPECT_EQ(num_vertices(mesh), 12977u);
+  for(const char* name : {"v:k1", "v:k2", "v:mean", "v:gaussian"})
+    EXPECT_TRUE((mesh.property_map<HF::Mesh::Vertex_index, double>(name).second)) << name;
+  EXPECT_TRUE((mesh.property_map<HF::Mesh::Vertex_index, float>("v:quality").second));
+  EXPECT_TRUE((mesh.property_map<HF::Mesh::Vertex_index, CGAL::IO::Color>("v:color").second));
+  const std::string table = read_text(csv);
+  EXPECT_EQ(table.substr(0, table.find('\n')), "vertex,x,y,z,k1,k2,mean,gaussian,valid");
+  EXPECT_EQ(line_count(table), 12977u + 1);
+  EXPECT_NE(table.find(",nan,"), std::string::npos);  // the open boundary's vertices
+  for(const fs::path& p : fs::directory_iterator(scratch()))
+    EXPECT_EQ(p.filename().string().find(".tmp."), std::string::npos) << p;
+}
+
+TEST(Cli, SelectReportsSelectionAndComponents)
+{
+  if(!fs::exists(sample_head())) GTEST_SKIP() << "sample head missing: run ./setup.sh samples";
+  const fs::path ply = scratch() / "devil_select.ply";
+  const Cli_run r = run("select " + sample_head().string() +
+                    " --method meyer --quantity abs_mean --threshold average --ops close:5,open:5 -o " + ply.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("selected "), std::string::npos);
+  EXPECT_NE(r.out.find(" components"), std::string::npos);
+  HF::Mesh mesh;
+  std::ifstream in(ply, std::ios::binary);
+  ASSERT_TRUE(CGAL::IO::read_PLY(in, mesh));
+  const auto selected = mesh.property_map<HF::Mesh::Vertex_index, std::uint8_t>("v:selected");
+  const auto component = mesh.property_map<HF::Mesh::Vertex_index, std::int32_t>("v:component");
+  ASSERT_TRUE(selected.second);
+  ASSERT_TRUE(component.second);
+  std::size_t n_selected = 0;
+  for(auto v : vertices(mesh)) {
+    n_selected += selected.first[v];
+    EXPECT_EQ(selected.first[v] != 0, component.first[v] >= 0);
+  }
+  EXPECT_NE(r.out.find("selected " + std::to_string(n_selected) + " of 12977"), std::string::npos) << r.out;
+}
+
+TEST(Cli, ListsEveryRegisteredEstimator)
+{
+  const Cli_run r = run("curvature --list");
+  ASSERT_EQ(r.exit_code, 0);
+  for(const auto& info : HF::estimator_registry()) EXPECT_NE(r.out.find(std::string(info.name)), std::string::npos);
+}
+
+TEST(Cli, BadInputExitsTwoWithOneLine)
+{
+  const fs::path nan_off = scratch() / "nan.off", empty = scratch() / "empty.off", garbage = scratch() / "garbage.obj";
+  write_text(nan_off, "OFF\n3 1 0\n0 0 0\nnan 1 0\n0 1 0\n3 0 1 2\n");
+  write_text(empty, "");
+  write_text(garbage, std::string("\x7f\x01\x02\x03binary", 10));
+  for(const std::string& input : {nan_off.string(), empty.string(), garbage.string(), (scratch() / "missing.off").string(),
+                                  (scratch() / "mesh.xyz").string()}) {
+    const Cli_run r = run("curvature " + input + " -o " + (scratch() / "never.ply").string());
+    EXPECT_EQ(r.exit_code, 2) << input << ": " << r.err;
+    EXPECT_EQ(line_count(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find(fs::path(input).filename().string()), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(scratch() / "never.ply"));
+}
+
+TEST(Cli, UsageErrorsExitOne)
+{
+  if(!fs::exists(sample_head())) GTEST_SKIP() << "sample head missing: run ./setup.sh samples";
+  const std::string in = sample_head().string(), out = " -o " + (scratch() / "u.ply").string();
+  for(const std::string& args : {std::string("curvature ") + in + " --method nosuch" + out,
+                                 std::string("curvature ") + in + " --bogus" + out,
+                                 std::string("curvature ") + in,  // no -o
+                                 std::string("select ") + in + " --threshold 5:1" + out,
+                                 std::string("select ") + in + " --threshold average --ops grow:3" + out,
+                                 std::string("nosuchcommand")}) {
+    const Cli_run r = run(args);
+    EXPECT_EQ(r.exit_code, 1) << args << ": " << r.err;
+    EXPECT_FALSE(r.err.empty());
+  }
+  EXPECT_EQ(run("curvature --help").exit_code, 0);
+  EXPECT_EQ(run("select --help").exit_code, 0);
+}
+
+TEST(Cli, UnknownEstimatorParameterIsBadInput)
+{
+  if(!fs::exists(sample_head())) GTEST_SKIP() << "sample head missing: run ./setup.sh samples";
+  const Cli_run r = run("curvature " + sample_head().string() + " --param nosuch=1 -o " + (scratch() / "p.ply").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("nosuch"), std::string::npos) << r.err;
+}
+
+TEST(Cli, NeverOverwritesTheInput)
+{
+  const fs::path input = scratch() / "tetra.off";
+  const std::string text = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+  write_text(input, text);
+  const Cli_run r = run("curvature " + input.string() + " -o " + (scratch() / "." / "tetra.off").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(read_text(input), text);
+}
