@@ -9,6 +9,8 @@
 #include <CGAL_Head_features/curvature/Curvature_estimate.h>
 #include <CGAL_Head_features/exceptions.h>
 
+#include <CGAL/number_utils.h>
+
 #include <boost/graph/graph_traits.hpp>
 #include <boost/property_map/property_map.hpp>
 
@@ -16,6 +18,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <string>
 #include <string_view>
