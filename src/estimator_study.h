@@ -37,14 +37,14 @@ struct Study_row {
   std::string method, surface;
   double resolution_ratio = 0;   ///< 1, 0.5, 0.25, 0.125: the sampling cell size relative to the base
   std::size_t n_vertices = 0;    ///< vertices of the mesh
-  std::size_t n_interior = 0;    ///< vertices neither on the border nor next to it: the statistics' population
+  std::size_t n_evaluated = 0;   ///< the statistics' population: not on or next to the border, in the window
   double mean_edge_length = 0;
   std::string quantity;
-  double l1 = 0;                 ///< sum |est - true| / sum |true| over the valid interior vertices
+  double l1 = 0;                 ///< sum |est - true| / sum |true| over the valid evaluated vertices
   double correlation = 0;        ///< Pearson over the same vertices (NaN when the truth is constant)
   double l1_trimmed = 0, correlation_trimmed = 0;  ///< the same without the outliers
-  std::size_t n_outliers = 0;    ///< valid interior vertices dropped as outliers
-  std::size_t n_invalid = 0;     ///< interior vertices without a value (status not ok, or quantity not provided)
+  std::size_t n_outliers = 0;    ///< valid evaluated vertices dropped as outliers
+  std::size_t n_invalid = 0;     ///< evaluated vertices without a value (status not ok, or quantity not provided)
   double seconds = 0;            ///< wall time of the estimator on this mesh
 };
 

@@ -1,0 +1,569 @@
+// Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
+#include "estimator_study.h"
+
+#include <CGAL_Head_features/Estimator_registry.h>
+#include <CGAL_Head_features/exceptions.h>
+#include <CGAL_Head_features/study/analytic_surfaces.h>
+
+#include "atomic_output.h"
+#include "plot.h"
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <ostream>
+#include <sstream>
+
+namespace CGAL_Head_features {
+namespace study {
+namespace {
+
+constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
+constexpr std::size_t number_of_resolutions = 4;
+
+using Clock = std::chrono::steady_clock;
+
+
+/// a surface family; `make(level, ...)` builds the mesh whose sampling cell is 2^-level of the base.
+struct Surface_family {
+  std::string name;
+  std::function<std::vector<Exact_curvature>(unsigned level, bool quick, unsigned seed, Mesh& mesh)> make;
+  /// > 0: only vertices with |x|, |y| <= this are evaluated (height fields on [-1, 1]^2)
+  double evaluation_window = 0;
+};
+
+// The convex hull of jittered samples is ragged: points a fraction of a cell inside it form
+// chains of slivers two or three rings deep, where the angle deficit reaches hundreds of times
+// the true K (at |x| = 0.997 with 128 cells). Excluding the border and its 1-ring (the seed's rule)
+// does not remove them, so height fields are also evaluated on the fixed window [-0.9, 0.9]^2,
+// which moreover keeps the compared region the same at every resolution.
+constexpr double height_field_window = 0.9;
+
+/// the coarsest meshes (ratio 1); each finer ratio halves the cell size or edge length.
+struct Base_resolution {
+  std::size_t height_field_cells;  ///< grid cells per side of [-1, 1]^2
+  unsigned icosphere_level;        ///< Loop subdivisions of the icosahedron (level 1 is too symmetric)
+  std::size_t torus_minor_segments;
+};
+
+// The default run's finest meshes have 9-37 k vertices and takes about 15 s of CPU (45-90 s on a
+// busy two-core machine); --quick stops at 4-10 k vertices and takes about 4 s of CPU.
+constexpr Base_resolution default_base{24, 2, 6};
+constexpr Base_resolution quick_base{12, 2, 4};
+
+const std::vector<Surface_family>& surface_families()
+{
+  auto base = [](bool quick) { return quick ? quick_base : default_base; };
+  auto height_field = [base](Height_field (*field)()) {
+    return [field, base](unsigned level, bool quick, unsigned seed, Mesh& mesh) {
+      const std::size_t cells = base(quick).height_field_cells << level;
+      // jitter 1: one uniformly random point per grid cell, as the seed's pseudo-LiDAR sampling
+      return make_height_field_mesh(field(), cells, 1.0, seed + level, mesh);
+    };
+  };
+  auto sphere_level = [base](unsigned level, bool quick) { return base(quick).icosphere_level + level; };
+  static const std::vector<Surface_family> families{
+    {"gaussian_hills", height_field(&gaussian_hills_height_field), height_field_window},
+    {"franke", height_field(&franke_height_field), height_field_window},
+    {"saddle", height_field(&saddle_height_field), height_field_window},
+    {"sphere",
+     [sphere_level](unsigned level, bool quick, unsigned, Mesh& mesh) {
+       return make_icosphere(1.0, sphere_level(level, quick), mesh);
+     }},
+    {"sphere_jittered",
+     [sphere_level](unsigned level, bool quick, unsigned seed, Mesh& mesh) {
+       return make_jittered_icosphere(1.0, sphere_level(level, quick), 0.5, seed + level, mesh);
+     }},
+    {"torus",
+     [base](unsigned level, bool quick, unsigned seed, Mesh& mesh) {
+       // nu = 4 nv balances the edge lengths: the mean circle has radius R = 4 r
+       const std::size_t nv = base(quick).torus_minor_segments << level;
+       return make_torus(2.0, 0.5, 4 * nv, nv, 0.5, seed + level, mesh);
+     }},
+    {"ellipsoid",
+     [sphere_level](unsigned level, bool quick, unsigned, Mesh& mesh) {
+       return make_ellipsoid(1.0, 0.75, 0.5, sphere_level(level, quick), mesh);
+     }},
+  };
+  return families;
+}
+
+/// the vertices the statistics use: neither on the border nor adjacent to it (the seed removes
+/// border vertices; their neighbours lie on the skinny convex-hull triangles of a TIN), and inside
+/// the family's evaluation window if it has one.
+std::vector<bool> evaluated_vertices(const Mesh& mesh, double window)
+{
+  std::vector<bool> evaluated(num_vertices(mesh), true);
+  for(Mesh::Vertex_index v : vertices(mesh)) {
+    const auto& p = mesh.point(v);
+    if(window > 0 && (std::fabs(CGAL::to_double(p.x())) > window || std::fabs(CGAL::to_double(p.y())) > window))
+      evaluated[v.idx()] = false;
+    if(CGAL::is_border(v, mesh)) {
+      evaluated[v.idx()] = false;
+      for(Mesh::Vertex_index w : CGAL::vertices_around_target(v, mesh)) evaluated[w.idx()] = false;
+    }
+  }
+  return evaluated;
+}
+
+double mean_edge_length(const Mesh& mesh)
+{
+  double sum = 0;
+  for(Mesh::Edge_index e : edges(mesh))
+    sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(mesh.point(source(e, mesh)), mesh.point(target(e, mesh)))));
+  return num_edges(mesh) ? sum / num_edges(mesh) : nan_value;
+}
+
+double quantile_of_sorted(const std::vector<double>& sorted, double p)
+{
+  if(sorted.empty()) return nan_value;
+  const double position = p * (sorted.size() - 1);
+  const std::size_t below = static_cast<std::size_t>(std::floor(position));
+  const std::size_t above = std::min(below + 1, sorted.size() - 1);
+  return sorted[below] + (position - below) * (sorted[above] - sorted[below]);
+}
+
+std::pair<double, double> l1_and_correlation(const std::vector<double>& est, const std::vector<double>& exact,
+                                             const std::vector<bool>& keep)
+{
+  double error = 0, magnitude = 0, n = 0, se = 0, st = 0;
+  for(std::size_t i = 0; i < est.size(); ++i)
+    if(keep[i]) {
+      error += std::fabs(est[i] - exact[i]);
+      magnitude += std::fabs(exact[i]);
+      se += est[i];
+      st += exact[i];
+      ++n;
+    }
+  if(n == 0) return {nan_value, nan_value};
+  const double me = se / n, mt = st / n;
+  double cov = 0, ve = 0, vt = 0;
+  for(std::size_t i = 0; i < est.size(); ++i)
+    if(keep[i]) {
+      cov += (est[i] - me) * (exact[i] - mt);
+      ve += (est[i] - me) * (est[i] - me);
+      vt += (exact[i] - mt) * (exact[i] - mt);
+    }
+  // a constant truth (a sphere) has no correlation; relative to the mean square, a variance at
+  // rounding level is constant too
+  const bool constant = !(vt > 1e-24 * n * (mt * mt + 1e-300)) || !(ve > 0);
+  const double l1 = magnitude > 0 ? error / magnitude : nan_value;
+  return {l1, constant ? nan_value : cov / std::sqrt(ve * vt)};
+}
+
+std::string format_number(double x, int digits = 6)
+{
+  if(std::isnan(x)) return "nan";
+  std::ostringstream out;
+  out << std::setprecision(digits) << x;
+  return out.str();
+}
+
+std::string format_cell(double x, int digits = 3)
+{
+  return std::isnan(x) ? "–" : format_number(x, digits);
+}
+
+std::string format_order(double x)
+{
+  if(std::isnan(x)) return "–";
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2) << x;
+  return out.str();
+}
+
+std::vector<std::string> split_names(const std::vector<std::string>& items)
+{
+  std::vector<std::string> names;
+  for(const std::string& item : items) {
+    std::stringstream in(item);
+    for(std::string name; std::getline(in, name, ',');)
+      if(!name.empty()) names.push_back(name);
+  }
+  return names;
+}
+
+std::vector<std::string> chosen_methods(const std::vector<std::string>& requested)
+{
+  std::vector<std::string> methods;
+  const auto names = split_names(requested);
+  if(names.empty()) {
+    for(const Estimator_info& info : estimator_registry()) methods.emplace_back(info.name);
+    return methods;
+  }
+  for(const std::string& name : names) {
+    const Estimator_info* info = find_estimator(name);
+    if(!info) {
+      std::string known;
+      for(const Estimator_info& e : estimator_registry()) known += (known.empty() ? "" : ", ") + std::string(e.name);
+      throw Invalid_input("compare: unknown estimator '" + name + "' (known: " + known + ")");
+    }
+    if(std::find(methods.begin(), methods.end(), info->name) == methods.end()) methods.emplace_back(info->name);
+  }
+  // registry order, so that tables and plots list the methods the same way in every run
+  std::vector<std::string> ordered;
+  for(const Estimator_info& info : estimator_registry())
+    if(std::find(methods.begin(), methods.end(), info.name) != methods.end()) ordered.emplace_back(info.name);
+  return ordered;
+}
+
+std::vector<std::string> chosen_surfaces(const std::vector<std::string>& requested)
+{
+  const auto names = split_names(requested);
+  const auto& all = study_surface_names();
+  if(names.empty()) return all;
+  for(const std::string& name : names)
+    if(std::find(all.begin(), all.end(), name) == all.end()) {
+      std::string known;
+      for(const std::string& s : all) known += (known.empty() ? "" : ", ") + s;
+      throw Invalid_input("compare: unknown surface '" + name + "' (known: " + known + ")");
+    }
+  std::vector<std::string> ordered;
+  for(const std::string& s : all)
+    if(std::find(names.begin(), names.end(), s) != names.end()) ordered.push_back(s);
+  return ordered;
+}
+
+/// the study of one estimator on one mesh: one row per quantity.
+void evaluate_estimator(const Estimator_info& info, const Mesh& mesh, Estimate_map map,
+                        const std::vector<Exact_curvature>& exact, const std::vector<bool>& evaluated,
+                        Study_row base, double iqr_factor, Study_result& result)
+{
+  for(Mesh::Vertex_index v : vertices(mesh)) map[v] = Estimate();
+  std::string failure;
+  const auto start = Clock::now();
+  try {
+    info.run(mesh, map, {});
+  } catch(const std::exception& e) {
+    failure = e.what();
+  }
+  base.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  if(!failure.empty())
+    result.failures.push_back(std::string(info.name) + " on " + base.surface + "@" + format_number(base.resolution_ratio)
+                              + ": " + failure);
+
+  for(const std::string& quantity : study_quantities()) {
+    Study_row row = base;
+    row.quantity = quantity;
+    const bool mean = quantity == "mean";
+    const bool provided = failure.empty() && (info.capabilities & (mean ? provides_mean : provides_gauss));
+    std::vector<double> est, truth;
+    for(Mesh::Vertex_index v : vertices(mesh)) {
+      if(!evaluated[v.idx()]) continue;
+      const Estimate& e = map[v];
+      const double value = mean ? e.mean : e.gauss;
+      if(!provided || !e.is_valid() || !std::isfinite(value)) {
+        ++row.n_invalid;
+        continue;
+      }
+      est.push_back(value);
+      truth.push_back(mean ? exact[v.idx()].mean : exact[v.idx()].gauss);
+    }
+    if(est.empty()) {
+      row.l1 = row.correlation = row.l1_trimmed = row.correlation_trimmed = nan_value;
+    } else {
+      const Error_metrics m = compare_to_truth(est, truth, iqr_factor);
+      row.l1 = m.l1;
+      row.correlation = m.correlation;
+      row.l1_trimmed = m.l1_trimmed;
+      row.correlation_trimmed = m.correlation_trimmed;
+      row.n_outliers = m.n_outliers;
+    }
+    result.rows.push_back(row);
+  }
+}
+
+void compute_convergence(Study_result& result)
+{
+  for(const std::string& method : result.methods)
+    for(const std::string& surface : result.surfaces)
+      for(const std::string& quantity : study_quantities()) {
+        std::vector<double> h, l1, l1_trimmed;
+        for(const Study_row& row : result.rows)
+          if(row.method == method && row.surface == surface && row.quantity == quantity) {
+            h.push_back(row.mean_edge_length);
+            l1.push_back(row.l1);
+            l1_trimmed.push_back(row.l1_trimmed);
+          }
+        Convergence_row c;
+        c.method = method;
+        c.surface = surface;
+        c.quantity = quantity;
+        c.order = observed_order(h, l1);
+        c.order_trimmed = observed_order(h, l1_trimmed);
+        c.n_resolutions = static_cast<std::size_t>(
+          std::count_if(l1.begin(), l1.end(), [](double e) { return std::isfinite(e) && e > 0; }));
+        result.convergence.push_back(c);
+      }
+}
+
+const Study_row* find_row(const Study_result& r, const std::string& method, const std::string& surface,
+                          double ratio, const std::string& quantity)
+{
+  for(const Study_row& row : r.rows)
+    if(row.method == method && row.surface == surface && row.resolution_ratio == ratio && row.quantity == quantity)
+      return &row;
+  return nullptr;
+}
+
+const Convergence_row* find_convergence(const Study_result& r, const std::string& method,
+                                        const std::string& surface, const std::string& quantity)
+{
+  for(const Convergence_row& c : r.convergence)
+    if(c.method == method && c.surface == surface && c.quantity == quantity) return &c;
+  return nullptr;
+}
+
+std::string quantity_symbol(const std::string& quantity) { return quantity == "mean" ? "H" : "K"; }
+
+void write_csv(const Study_result& r, std::ostream& out)
+{
+  out << "method,surface,resolution_ratio,n_vertices,mean_edge_length,quantity,l1,correlation,l1_trimmed,"
+         "correlation_trimmed,n_outliers,n_invalid,seconds,n_evaluated\n";
+  for(const Study_row& row : r.rows)
+    out << row.method << ',' << row.surface << ',' << format_number(row.resolution_ratio) << ',' << row.n_vertices
+        << ',' << format_number(row.mean_edge_length, 8) << ',' << row.quantity << ',' << format_number(row.l1, 8)
+        << ',' << format_number(row.correlation, 8) << ',' << format_number(row.l1_trimmed, 8) << ','
+        << format_number(row.correlation_trimmed, 8) << ',' << row.n_outliers << ',' << row.n_invalid << ','
+        << format_number(row.seconds, 4) << ',' << row.n_evaluated << '\n';
+}
+
+void write_convergence_csv(const Study_result& r, std::ostream& out)
+{
+  out << "method,surface,quantity,order,order_trimmed,n_resolutions\n";
+  for(const Convergence_row& c : r.convergence)
+    out << c.method << ',' << c.surface << ',' << c.quantity << ',' << format_number(c.order, 6) << ','
+        << format_number(c.order_trimmed, 6) << ',' << c.n_resolutions << '\n';
+}
+
+void write_markdown(const Study_result& r, std::ostream& out)
+{
+  const double finest = r.resolution_ratios.back();
+  out << "# Estimator comparison" << (r.quick ? " (quick run)" : "") << "\n\n"
+      << "Estimators: " << [&] {
+           std::string s;
+           for(const std::string& m : r.methods) s += (s.empty() ? "`" : ", `") + m + "`";
+           return s;
+         }()
+      << ". Seed " << r.seed << ". Total time " << format_number(r.seconds, 3) << " s.\n\n"
+      << "Error: normalised L1, sum |est - true| / sum |true|, over the evaluated vertices (not on the border, "
+         "not next to it, and for the height fields inside |x|, |y| <= " << format_number(height_field_window)
+      << ") where the estimator returned a value. Trimmed: without the outliers, the vertices whose "
+         "absolute error exceeds Q3 + " << format_number(r.outlier_iqr_factor) << " IQR of that estimator's errors "
+         "on that mesh. Order: the least-squares slope of log error against log mean edge length over the "
+         << r.resolution_ratios.size() << " resolutions (error ~ h^order; 0 means no convergence). "
+         "Correlation: Pearson; `–` where the truth is constant (sphere) or no value exists.\n\n";
+  for(const std::string& failure : r.failures) out << "- estimator failed: " << failure << "\n";
+  if(!r.failures.empty()) out << "\n";
+
+  out << "## Meshes\n\n| surface | ratio | vertices | evaluated | mean edge length |\n|---|---|---|---|---|\n";
+  for(const std::string& surface : r.surfaces)
+    for(double ratio : r.resolution_ratios)
+      if(!r.methods.empty())
+        if(const Study_row* row = find_row(r, r.methods.front(), surface, ratio, "mean"))
+          out << "| " << surface << " | " << format_number(ratio) << " | " << row->n_vertices << " | "
+              << row->n_evaluated << " | " << format_number(row->mean_edge_length, 4) << " |\n";
+  out << "\n";
+
+  for(const std::string& quantity : study_quantities()) {
+    const std::string q = quantity_symbol(quantity);
+    out << "## " << (quantity == "mean" ? "Mean curvature H" : "Gaussian curvature K") << "\n\n";
+    out << "### Summary: L1 error of " << q << " at ratio " << format_number(finest) << " (order in brackets)\n\n"
+        << "| method |";
+    for(const std::string& surface : r.surfaces) out << ' ' << surface << " |";
+    out << "\n|---|";
+    for(std::size_t i = 0; i < r.surfaces.size(); ++i) out << "---|";
+    out << "\n";
+    for(const std::string& method : r.methods) {
+      out << "| " << method << " |";
+      for(const std::string& surface : r.surfaces) {
+        const Study_row* row = find_row(r, method, surface, finest, quantity);
+        const Convergence_row* c = find_convergence(r, method, surface, quantity);
+        out << ' ' << format_cell(row ? row->l1 : nan_value) << " (" << format_order(c ? c->order : nan_value)
+            << ") |";
+      }
+      out << "\n";
+    }
+    out << "\n";
+    for(const std::string& surface : r.surfaces) {
+      out << "### " << q << " on " << surface << "\n\n| method |";
+      for(double ratio : r.resolution_ratios) out << " L1 @" << format_number(ratio) << " |";
+      out << " order | L1 trimmed @" << format_number(finest) << " | order trimmed | corr @" << format_number(finest)
+          << " | corr trimmed | outliers | no value | seconds |\n|---|";
+      for(std::size_t i = 0; i < r.resolution_ratios.size() + 8; ++i) out << "---|";
+      out << "\n";
+      for(const std::string& method : r.methods) {
+        out << "| " << method << " |";
+        for(double ratio : r.resolution_ratios) {
+          const Study_row* row = find_row(r, method, surface, ratio, quantity);
+          out << ' ' << format_cell(row ? row->l1 : nan_value) << " |";
+        }
+        const Study_row* row = find_row(r, method, surface, finest, quantity);
+        const Convergence_row* c = find_convergence(r, method, surface, quantity);
+        if(!row || !c) {
+          out << "\n";
+          continue;
+        }
+        out << ' ' << format_order(c->order) << " | " << format_cell(row->l1_trimmed) << " | "
+            << format_order(c->order_trimmed) << " | " << format_cell(row->correlation) << " | "
+            << format_cell(row->correlation_trimmed) << " | " << row->n_outliers << " | " << row->n_invalid << " | "
+            << format_number(row->seconds, 2) << " |\n";
+      }
+      out << "\n";
+    }
+  }
+}
+
+std::vector<render::Plot_panel> error_panels(const Study_result& r, const std::string& quantity)
+{
+  std::vector<render::Plot_panel> panels;
+  for(const std::string& surface : r.surfaces) {
+    render::Plot_panel panel;
+    panel.title = surface;
+    panel.x_label = "mean edge length";
+    panel.y_label = "L1 error of " + quantity_symbol(quantity);
+    for(const std::string& method : r.methods) {
+      render::Plot_series series;
+      series.label = method;
+      for(double ratio : r.resolution_ratios)
+        if(const Study_row* row = find_row(r, method, surface, ratio, quantity))
+          if(std::isfinite(row->l1) && row->l1 > 0) {
+            series.x.push_back(row->mean_edge_length);
+            series.y.push_back(row->l1);
+          }
+      if(!series.x.empty()) panel.series.push_back(std::move(series));
+    }
+    panels.push_back(std::move(panel));
+  }
+  return panels;
+}
+
+} // namespace
+
+const std::vector<std::string>& study_surface_names()
+{
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for(const Surface_family& f : surface_families()) n.push_back(f.name);
+    return n;
+  }();
+  return names;
+}
+
+const std::vector<std::string>& study_quantities()
+{
+  static const std::vector<std::string> quantities{"mean", "gaussian"};
+  return quantities;
+}
+
+Error_metrics compare_to_truth(const std::vector<double>& estimated, const std::vector<double>& exact,
+                               double iqr_factor)
+{
+  if(estimated.size() != exact.size()) throw Invalid_input("compare_to_truth: sizes differ");
+  Error_metrics m{nan_value, nan_value, nan_value, nan_value, estimated.size(), 0};
+  if(estimated.empty()) return m;
+  std::vector<double> errors(estimated.size());
+  for(std::size_t i = 0; i < errors.size(); ++i) errors[i] = std::fabs(estimated[i] - exact[i]);
+  std::vector<double> sorted = errors;
+  std::sort(sorted.begin(), sorted.end());
+  const double q1 = quantile_of_sorted(sorted, 0.25), q3 = quantile_of_sorted(sorted, 0.75);
+  const double fence = q3 + iqr_factor * (q3 - q1);
+  std::vector<bool> all(errors.size(), true), kept(errors.size());
+  for(std::size_t i = 0; i < errors.size(); ++i) {
+    kept[i] = errors[i] <= fence;
+    if(!kept[i]) ++m.n_outliers;
+  }
+  std::tie(m.l1, m.correlation) = l1_and_correlation(estimated, exact, all);
+  std::tie(m.l1_trimmed, m.correlation_trimmed) = l1_and_correlation(estimated, exact, kept);
+  return m;
+}
+
+double observed_order(const std::vector<double>& h, const std::vector<double>& error)
+{
+  std::vector<double> x, y;
+  for(std::size_t i = 0; i < std::min(h.size(), error.size()); ++i)
+    if(std::isfinite(h[i]) && h[i] > 0 && std::isfinite(error[i]) && error[i] > 0) {
+      x.push_back(std::log(h[i]));
+      y.push_back(std::log(error[i]));
+    }
+  if(x.size() < 2) return nan_value;
+  const double mx = std::accumulate(x.begin(), x.end(), 0.0) / x.size();
+  const double my = std::accumulate(y.begin(), y.end(), 0.0) / y.size();
+  double sxy = 0, sxx = 0;
+  for(std::size_t i = 0; i < x.size(); ++i) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+  }
+  return sxx > 0 ? sxy / sxx : nan_value;
+}
+
+Study_result run_estimator_study(const Study_options& options)
+{
+  const auto start = Clock::now();
+  Study_result result;
+  result.quick = options.quick;
+  result.seed = options.seed;
+  result.outlier_iqr_factor = options.outlier_iqr_factor;
+  result.methods = chosen_methods(options.methods);
+  result.surfaces = chosen_surfaces(options.surfaces);
+  for(std::size_t level = 0; level < number_of_resolutions; ++level)
+    result.resolution_ratios.push_back(std::ldexp(1.0, -static_cast<int>(level)));
+  if(!(options.outlier_iqr_factor >= 0)) throw Invalid_input("compare: the outlier IQR factor must be >= 0");
+
+  for(const Surface_family& family : surface_families()) {
+    if(std::find(result.surfaces.begin(), result.surfaces.end(), family.name) == result.surfaces.end()) continue;
+    for(unsigned level = 0; level < number_of_resolutions; ++level) {
+      Mesh mesh;
+      const std::vector<Exact_curvature> exact = family.make(level, options.quick, options.seed, mesh);
+      const std::vector<bool> evaluated = evaluated_vertices(mesh, family.evaluation_window);
+      Study_row base;
+      base.surface = family.name;
+      base.resolution_ratio = result.resolution_ratios[level];
+      base.n_vertices = num_vertices(mesh);
+      base.n_evaluated = static_cast<std::size_t>(std::count(evaluated.begin(), evaluated.end(), true));
+      base.mean_edge_length = mean_edge_length(mesh);
+      Estimate_map map = mesh.add_property_map<Mesh::Vertex_index, Estimate>("v:hf_study_estimate").first;
+      for(const std::string& method : result.methods) {
+        if(options.progress)
+          options.progress(method + " on " + family.name + " @" + format_number(base.resolution_ratio) + " ("
+                           + std::to_string(base.n_vertices) + " vertices)");
+        base.method = method;
+        evaluate_estimator(*find_estimator(method), mesh, map, exact, evaluated, base, options.outlier_iqr_factor,
+                           result);
+      }
+      mesh.remove_property_map(map);
+    }
+  }
+  compute_convergence(result);
+  result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
+Study_files write_study_outputs(const Study_result& result, const std::filesystem::path& directory)
+{
+  const std::filesystem::path output = prepare_output_directory(directory);
+  Study_files files;
+  files.csv = output / "study.csv";
+  files.convergence = output / "convergence.csv";
+  files.markdown = output / "study.md";
+  write_file_atomically(files.csv, [&](std::ostream& out) { write_csv(result, out); }, false);
+  write_file_atomically(files.convergence, [&](std::ostream& out) { write_convergence_csv(result, out); }, false);
+  write_file_atomically(files.markdown, [&](std::ostream& out) { write_markdown(result, out); }, false);
+  for(const std::string& quantity : study_quantities()) {
+    const std::filesystem::path plot = output / ("error_" + quantity + ".png");
+    // four columns: seven panels fill two rows of a screen-shaped figure of about 100 kB
+    render::save_plot_png(plot, error_panels(result, quantity), 4, 340, 260);
+    files.plots.push_back(plot);
+  }
+  return files;
+}
+
+} // namespace study
+} // namespace CGAL_Head_features
