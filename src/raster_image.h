@@ -76,9 +76,10 @@ std::vector<unsigned char> encode_png(const Image& image);
 /// alpha is dropped); throws `Io_error` for data that is not a PNG.
 Image decode_png(const std::vector<unsigned char>& bytes);
 
-/// writes `image` as a PNG to `path` atomically: a temporary file in the same directory is
-/// written, flushed and renamed over `path`, so readers never see a half-written picture.
-/// Throws `Io_error` naming the path and the reason on failure; no temporary file is left behind.
+/// writes `image` as a PNG to `path` atomically (`write_file_atomically`: a temporary file in the
+/// same directory, flushed and renamed over `path`), so readers never see a half-written picture;
+/// missing parent directories are created. Throws `Io_error` naming the path and the reason on
+/// failure; no temporary file is left behind.
 void save_png(const std::filesystem::path& path, const Image& image);
 
 /// reads a PNG file; throws `Io_error` naming the path on failure.
