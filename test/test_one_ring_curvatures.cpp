@@ -92,12 +92,12 @@ TEST_P(OneRingEstimator, IntegratedGaussianCurvatureEqualsTwoPiEulerCharacterist
     if(surface == 0) study::make_icosphere(1.5, 3, mesh);
     else study::make_torus(2.0, 0.5, 48, 24, 0.6, 7, mesh);
     const double chi = surface == 0 ? 2.0 : 0.0;
-    const auto measures = HF::internal::compute_one_ring_measures(mesh, mesh.points(), true);
     double total = 0, total_from_estimate = 0;
     const auto map = estimate(mesh, GetParam());
     for(auto v : vertices(mesh)) {
-      total += get(measures, v).angle_deficit();
-      const double area = GetParam() == Method::meyer ? get(measures, v).area_mixed : get(measures, v).area_third;
+      const auto m = HF::internal::one_ring_measures_at(v, mesh, mesh.points(), true);
+      total += m.angle_deficit();
+      const double area = GetParam() == Method::meyer ? m.area_mixed : m.area_third;
       total_from_estimate += map[v].gauss * area;
     }
     EXPECT_NEAR(total, 2 * M_PI * chi, 1e-9 * 2 * M_PI * std::max(1.0, chi));
@@ -261,12 +261,12 @@ TEST(MeyerCurvatures, ObtuseUvSphereStaysAccurate)
   Mesh mesh;
   const auto exact = study::make_uv_sphere(1.0, 40, 80, mesh);
   const auto map = estimate(mesh, Method::meyer);
-  const auto measures = HF::internal::compute_one_ring_measures(mesh, mesh.points(), true);
   double total_area = 0;
   for(auto v : vertices(mesh)) {
     ASSERT_TRUE(map[v].is_valid());
-    EXPECT_GT(get(measures, v).area_mixed, 0);
-    total_area += get(measures, v).area_mixed;
+    const double area_mixed = HF::internal::one_ring_measures_at(v, mesh, mesh.points(), true).area_mixed;
+    EXPECT_GT(area_mixed, 0);
+    total_area += area_mixed;
   }
   // the mixed areas tile the surface: their sum is the mesh area (< 4 pi, within 1 %)
   EXPECT_NEAR(total_area, 4 * M_PI, 0.01 * 4 * M_PI);

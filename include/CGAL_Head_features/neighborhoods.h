@@ -12,6 +12,7 @@
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -21,16 +22,21 @@ namespace CGAL_Head_features {
 
 /// \ingroup HF_neighborhoods
 /// the reusable state of k-ring queries on one mesh: a visit stamp per vertex, so that no
-/// per-query clearing is needed. Not thread-safe: use one scratch object per thread.
+/// per-query clearing is needed. Not thread-safe: use one scratch object per thread. Without
+/// per-vertex stamps (for a few one-off queries: no O(V) set-up) a visit is checked by a search in
+/// the output, which is quadratic in the neighbourhood size.
 template <class TriangleMesh>
 class Ring_scratch {
 public:
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
 
-  explicit Ring_scratch(const TriangleMesh& tm)
-    : mesh_(&tm), stamps_(get(CGAL::dynamic_vertex_property_t<std::uint32_t>(), tm))
+  explicit Ring_scratch(const TriangleMesh& tm, bool per_vertex_stamps = true)
+    : mesh_(&tm), use_stamps_(per_vertex_stamps)
   {
-    for(auto v : vertices(tm)) put(stamps_, v, 0u);
+    if(use_stamps_) {
+      stamps_ = get(CGAL::dynamic_vertex_property_t<std::uint32_t>(), tm);
+      for(auto v : vertices(tm)) put(stamps_, v, 0u);
+    }
   }
 
   const TriangleMesh& mesh() const { return *mesh_; }
@@ -44,11 +50,11 @@ public:
   unsigned collect(vertex_descriptor v, unsigned min_k, std::size_t n_min, unsigned max_k,
                    std::vector<vertex_descriptor>& out)
   {
-    const std::uint32_t stamp = next_stamp();
+    const std::uint32_t stamp = use_stamps_ ? next_stamp() : 0;
     out.clear();
     ring_sizes_.clear();
     out.push_back(v);
-    put(stamps_, v, stamp);
+    if(use_stamps_) put(stamps_, v, stamp);
     ring_sizes_.push_back(1);
     std::size_t ring_begin = 0;
     unsigned k = 0;
@@ -57,8 +63,12 @@ public:
       for(std::size_t i = ring_begin; i < ring_end; ++i) {
         for(auto h : CGAL::halfedges_around_target(out[i], *mesh_)) {
           const vertex_descriptor w = source(h, *mesh_);
-          if(get(stamps_, w) == stamp) continue;
-          put(stamps_, w, stamp);
+          if(use_stamps_) {
+            if(get(stamps_, w) == stamp) continue;
+            put(stamps_, w, stamp);
+          } else if(std::find(out.begin(), out.end(), w) != out.end()) {
+            continue;
+          }
           out.push_back(w);
         }
       }
@@ -84,6 +94,7 @@ private:
   using Stamp_map = typename boost::property_map<TriangleMesh,
                                                  CGAL::dynamic_vertex_property_t<std::uint32_t>>::const_type;
   const TriangleMesh* mesh_;
+  bool use_stamps_;
   Stamp_map stamps_;
   std::uint32_t current_ = 0;
   std::vector<std::size_t> ring_sizes_;
@@ -109,7 +120,7 @@ unsigned k_ring_vertices(typename boost::graph_traits<TriangleMesh>::vertex_desc
                          const TriangleMesh& tm, unsigned k,
                          std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& out)
 {
-  Ring_scratch<TriangleMesh> scratch(tm);
+  Ring_scratch<TriangleMesh> scratch(tm, false);
   return scratch.collect(v, k, 0, k, out);
 }
 
@@ -135,7 +146,7 @@ unsigned collect_rings_until(typename boost::graph_traits<TriangleMesh>::vertex_
                              const TriangleMesh& tm, std::size_t n_min, unsigned max_k,
                              std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& out)
 {
-  Ring_scratch<TriangleMesh> scratch(tm);
+  Ring_scratch<TriangleMesh> scratch(tm, false);
   return scratch.collect(v, 0, n_min, max_k, out);
 }
 

@@ -19,25 +19,23 @@ struct Watanabe_belyaev_options {
 };
 
 namespace internal {
-template <class GT, class TriangleMesh, class VertexPointMap>
+template <class GT>
 struct Watanabe_belyaev_evaluation {
-  const TriangleMesh& tm;
-  VertexPointMap vpm;
+  static constexpr bool needs_angles = true;
   Watanabe_belyaev_options options;
 
-  template <class V, class FaceFrames>
-  void operator()(V v, const One_ring_measures& m, const Eigen::Vector3d& n, const FaceFrames& face_frames,
-                  Curvature_estimate<GT>& e) const
+  template <class V>
+  void operator()(V, const Vertex_fan& fan, const Eigen::Vector3d& n, Curvature_estimate<GT>& e) const
   {
-    // kappa_i weighted by the angle (theta_{i-1} + theta_i)/2 that edge i stands for
+    // kappa_k weighted by the angle (theta_{k-1} + theta_k)/2 that edge k stands for
     double weighted_kappa = 0, weighted_kappa_squared = 0;
-    for_each_ring_edge(v, tm, vpm, face_frames, [&](const Ring_edge& edge) {
-      const double kappa = edge_normal_curvature(n, edge.vector);
-      const double weight = 0.5 * (edge.angle_left() + edge.angle_right());
+    for(std::size_t k = 0; k < fan.size(); ++k) {
+      const double kappa = edge_normal_curvature(n, fan.edges[k]);
+      const double weight = 0.5 * (fan.left_face(k).angle + fan.right_face(k).angle);
       weighted_kappa += weight * kappa;
       weighted_kappa_squared += weight * kappa * kappa;
-    });
-    const double total_angle = options.normalize_angle_weights ? m.angle_sum : 2.0 * M_PI;
+    }
+    const double total_angle = options.normalize_angle_weights ? fan.angle_sum : 2.0 * M_PI;
     // H = 1/(2 pi) int kappa dphi and K = 3 H^2 - 1/pi int kappa^2 dphi, with 2 pi -> total_angle
     const double mean = weighted_kappa / total_angle;
     e.mean = mean;
@@ -72,13 +70,9 @@ Estimation_report compute_watanabe_belyaev_curvatures(const TriangleMesh& tm, Ve
                                                       const Watanabe_belyaev_options& options = {},
                                                       const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using Geometry = internal::Mesh_geometry<TriangleMesh, NamedParameters>;
-  using GT = typename Geometry::Geom_traits;
-  using VPM = typename Geometry::Vertex_point_map;
+  using GT = typename internal::Mesh_geometry<TriangleMesh, NamedParameters>::Geom_traits;
   internal::require_triangle_mesh(tm, "compute_watanabe_belyaev_curvatures");
-  return internal::run_ring_edge_estimator<GT>(
-    tm, curvatures, np,
-    internal::Watanabe_belyaev_evaluation<GT, TriangleMesh, VPM>{tm, Geometry::vertex_point_map(tm, np), options});
+  return internal::run_vertex_fan_estimator<GT>(tm, curvatures, np, internal::Watanabe_belyaev_evaluation<GT>{options});
 }
 
 /// \ingroup HF_curvature
@@ -88,12 +82,8 @@ auto watanabe_belyaev_curvatures_at(typename boost::graph_traits<TriangleMesh>::
                                     const TriangleMesh& tm, const Watanabe_belyaev_options& options = {},
                                     const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using Geometry = internal::Mesh_geometry<TriangleMesh, NamedParameters>;
-  using GT = typename Geometry::Geom_traits;
-  using VPM = typename Geometry::Vertex_point_map;
-  return internal::ring_edge_estimate_at<GT>(
-    v, tm, np,
-    internal::Watanabe_belyaev_evaluation<GT, TriangleMesh, VPM>{tm, Geometry::vertex_point_map(tm, np), options});
+  using GT = typename internal::Mesh_geometry<TriangleMesh, NamedParameters>::Geom_traits;
+  return internal::vertex_fan_estimate_at<GT>(v, tm, np, internal::Watanabe_belyaev_evaluation<GT>{options});
 }
 
 } // namespace CGAL_Head_features

@@ -9,7 +9,9 @@
 
 #include <CGAL_Head_features/curvature/Curvature_estimate.h>
 #include <CGAL_Head_features/internal/eigen_helpers.h>
+#include <CGAL_Head_features/internal/vertex_frame.h>
 
+#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/Named_function_parameters.h>
@@ -22,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <thread>
 #include <vector>
 
@@ -84,22 +87,8 @@ double mean_incident_edge_length(typename boost::graph_traits<TriangleMesh>::ver
   return count > 0 ? sum / double(count) : 0.0;
 }
 
-/// an orthonormal frame (e1, e2, n), right-handed, with n the given unit normal.
-struct Tangent_frame {
-  Eigen::Vector3d e1, e2, n;
-
-  explicit Tangent_frame(const Eigen::Vector3d& unit_normal) : n(unit_normal)
-  {
-    // the axis least aligned with n gives the best-conditioned cross product
-    Eigen::Index axis;
-    n.cwiseAbs().minCoeff(&axis);
-    e1 = Eigen::Vector3d::Unit(axis).cross(n).normalized();
-    e2 = n.cross(e1);
-  }
-
-  Eigen::Vector3d to_local(const Eigen::Vector3d& d) const { return {e1.dot(d), e2.dot(d), n.dot(d)}; }
-  Eigen::Vector3d to_world(const Eigen::Vector3d& l) const { return l.x() * e1 + l.y() * e2 + l.z() * n; }
-};
+// Tangent_frame (u, w, n), to_local() and to_world() come from internal/vertex_frame.h, shared with
+// the one-ring estimators.
 
 /// the number of monomials x^a y^b with a + b <= degree.
 constexpr int number_of_monomials(int degree) { return (degree + 1) * (degree + 2) / 2; }
@@ -149,14 +138,18 @@ public:
   std::size_t number_of_points() const { return n_points_; }
 
   /// solves for the coefficients; returns the estimated condition number of the weighted design
-  /// matrix (the square root of the normal matrix's: LDLT::rcond() estimates the 1-norm
-  /// reciprocal condition number of the normal matrix), infinity when it is singular.
+  /// matrix: the square root of the normal matrix's, estimated by the smaller of LDLT::rcond()
+  /// (1-norm) and the ratio of the smallest to the largest LDLT pivot; infinity when singular.
   double solve()
   {
-    ldlt_.compute(normal_matrix_.template selfadjointView<Eigen::Lower>());
+    ldlt_.compute(normal_matrix_);  // LDLT<Matrix, Lower> reads only the lower triangle
     if(ldlt_.info() != Eigen::Success || !ldlt_.isPositive())
       return std::numeric_limits<double>::infinity();
-    const double rcond = ldlt_.rcond();
+    // rcond() alone misses exactly singular systems (LDLT solves zero pivots as zero), so the
+    // pivot ratio bounds the estimate from below
+    const auto& pivots = ldlt_.vectorD();
+    const double largest = pivots.cwiseAbs().maxCoeff(), smallest = pivots.cwiseAbs().minCoeff();
+    const double rcond = std::min(ldlt_.rcond(), smallest / largest);
     if(!(rcond > 0)) return std::numeric_limits<double>::infinity();
     coefficients_ = ldlt_.solve(right_side_);
     if(!coefficients_.allFinite()) return std::numeric_limits<double>::infinity();

@@ -2,9 +2,10 @@
 #ifndef CGAL_HEAD_FEATURES_INTERNAL_ONE_RING_MEASURES_H
 #define CGAL_HEAD_FEATURES_INTERNAL_ONE_RING_MEASURES_H
 
-// One pass over the faces that gathers, per vertex, what the one-ring operators (Meyer, GB1,
-// cotangent Laplace-Beltrami) need: angle sum, barycentric and mixed areas, the cotangent
-// Laplacian sum and an area-weighted normal. Each triangle's terms are computed once.
+// What the one-ring operators (Meyer, GB1, cotangent Laplace-Beltrami) gather per vertex from
+// its incident faces: angle sum, barycentric and mixed areas, the cotangent Laplacian sum and an
+// area-weighted normal. Gathered per vertex, with no temporary per-vertex table: on large meshes
+// the fresh pages of such a table cost more than the corner terms computed again.
 
 #include <CGAL_Head_features/curvature/Curvature_estimate.h>
 #include <CGAL_Head_features/exceptions.h>
@@ -32,19 +33,19 @@ struct One_ring_measures {
   bool degenerate = false;       ///< an incident face is degenerate
   bool has_face = false;
 
-  void add_corner(const Triangle_terms& t, int corner, const Eigen::Vector3d& p,
-                  const Eigen::Vector3d& next, const Eigen::Vector3d& prev)
+  void add_corner(const Corner_terms& t, const Eigen::Vector3d& p, const Eigen::Vector3d& next,
+                  const Eigen::Vector3d& prev)
   {
     has_face = true;
     if(t.degenerate) {
       degenerate = true;
       return;
     }
-    angle_sum += t.angle[corner];
+    angle_sum += t.angle;
     area_third += t.area / 3.0;
-    area_mixed += t.mixed_area[corner];
+    area_mixed += t.mixed_area;
     // edge (p, next) is opposite the corner at prev, edge (p, prev) opposite the one at next
-    cotangent_sum += t.cotangent[(corner + 2) % 3] * (p - next) + t.cotangent[(corner + 1) % 3] * (p - prev);
+    cotangent_sum += t.cot_prev * (p - next) + t.cot_next * (p - prev);
     area_normal += t.area_normal;
   }
 
@@ -62,31 +63,6 @@ struct One_ring_measures {
   }
 };
 
-/// the one-ring measures of every vertex of `tm`, in a vertex property map.
-template <class TriangleMesh, class VertexPointMap>
-auto compute_one_ring_measures(const TriangleMesh& tm, VertexPointMap vpm, bool clamp_cotangents)
-{
-  auto measures = get(CGAL::dynamic_vertex_property_t<One_ring_measures>(), tm);
-  for(auto v : vertices(tm))
-    put(measures, v, One_ring_measures());
-  for(auto f : faces(tm)) {
-    const auto h = halfedge(f, tm);
-    const auto v0 = source(h, tm), v1 = target(h, tm), v2 = target(next(h, tm), tm);
-    const Eigen::Vector3d p0 = to_eigen(get(vpm, v0)), p1 = to_eigen(get(vpm, v1)),
-                          p2 = to_eigen(get(vpm, v2));
-    const Triangle_terms t = triangle_terms(p0, p1, p2, clamp_cotangents);
-    // get() returns a reference for Surface_mesh but a value for some maps: read-modify-write
-    One_ring_measures m0 = get(measures, v0), m1 = get(measures, v1), m2 = get(measures, v2);
-    m0.add_corner(t, 0, p0, p1, p2);
-    m1.add_corner(t, 1, p1, p2, p0);
-    m2.add_corner(t, 2, p2, p0, p1);
-    put(measures, v0, m0);
-    put(measures, v1, m1);
-    put(measures, v2, m2);
-  }
-  return measures;
-}
-
 /// the one-ring measures of a single vertex, from its incident faces (same terms as above).
 template <class TriangleMesh, class VertexPointMap>
 One_ring_measures one_ring_measures_at(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
@@ -100,8 +76,7 @@ One_ring_measures one_ring_measures_at(typename boost::graph_traits<TriangleMesh
     const auto hn = next(h, tm);
     const Eigen::Vector3d p = to_eigen(get(vpm, v)), pn = to_eigen(get(vpm, target(hn, tm))),
                           pp = to_eigen(get(vpm, source(h, tm)));
-    const Triangle_terms t = triangle_terms(p, pn, pp, clamp_cotangents);
-    m.add_corner(t, 0, p, pn, pp);
+    m.add_corner(corner_terms(p, pn, pp, clamp_cotangents), p, pn, pp);
   }
   return m;
 }
@@ -155,8 +130,8 @@ one_ring_estimate(typename boost::graph_traits<TriangleMesh>::vertex_descriptor 
   return e;
 }
 
-/// the skeleton shared by the one-ring estimators: one face pass, then every vertex is
-/// evaluated and written, failures included.
+/// the skeleton shared by the one-ring estimators: every vertex is evaluated from its incident
+/// faces and written, failures included.
 template <class GeomTraits, class TriangleMesh, class VertexCurvatureMap, class NamedParameters,
           class Evaluate>
 Estimation_report run_one_ring_estimator(const TriangleMesh& tm, VertexCurvatureMap out,
@@ -164,10 +139,10 @@ Estimation_report run_one_ring_estimator(const TriangleMesh& tm, VertexCurvature
                                          Evaluate evaluate)
 {
   const auto vpm = Mesh_geometry<TriangleMesh, NamedParameters>::vertex_point_map(tm, np);
-  const auto measures = compute_one_ring_measures(tm, vpm, clamp_cotangents);
   Estimation_report report;
   for(auto v : vertices(tm)) {
-    const auto e = one_ring_estimate<GeomTraits>(v, tm, get(measures, v), np, evaluate);
+    const auto e = one_ring_estimate<GeomTraits>(v, tm, one_ring_measures_at(v, tm, vpm, clamp_cotangents), np,
+                                                 evaluate);
     put(out, v, e);
     report.add(e.status);
   }

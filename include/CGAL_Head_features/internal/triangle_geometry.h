@@ -21,57 +21,55 @@ constexpr double max_abs_cotangent = 19.081136687728211;
 /// a triangle is degenerate when |e1 x e2| <= this times |e1| |e2| at some corner (sin < 1e-12).
 constexpr double degenerate_sine = 1e-12;
 
-/// per-corner terms of triangle (p[0], p[1], p[2]); corner i is at p[i].
-struct Triangle_terms {
-  std::array<double, 3> angle{};        ///< interior angle at each corner (radians)
-  std::array<double, 3> cotangent{};    ///< cot of the angle at each corner (clamped if asked)
-  std::array<double, 3> mixed_area{};   ///< Meyer's A_mixed share of each corner
-  Eigen::Vector3d area_normal = Eigen::Vector3d::Zero();  ///< (p1 - p0) x (p2 - p0) = 2 area n
+/// whether a triangle with twice the area `twice_area` and squared edge lengths `sq` is
+/// degenerate: |e1 x e2| <= `degenerate_sine` |e1| |e2| at some corner, the largest product of two
+/// edge lengths being the strictest corner (zero area or a zero-length edge).
+inline bool is_degenerate_triangle(double twice_area, double sq0, double sq1, double sq2)
+{
+  const double largest_product = std::max({sq0 * sq1, sq1 * sq2, sq2 * sq0});
+  return !(twice_area > degenerate_sine * std::sqrt(largest_product)) || !(largest_product > 0);
+}
+
+/// what one triangle (p, next, prev), counter-clockwise, gives its corner p.
+struct Corner_terms {
+  double angle = 0;               ///< interior angle at p (radians)
+  double cot_next = 0;            ///< cot of the angle at `next` (opposite the edge p-prev)
+  double cot_prev = 0;            ///< cot of the angle at `prev` (opposite the edge p-next)
+  double mixed_area = 0;          ///< Meyer's A_mixed share of p
   double area = 0;
-  bool degenerate = false;              ///< zero area or a zero-length edge: terms are unusable
+  Eigen::Vector3d area_normal = Eigen::Vector3d::Zero();  ///< (next - p) x (prev - p) = 2 area n
+  bool degenerate = false;        ///< zero area or a zero-length edge: the terms are unusable
 };
 
-/// computes the angles, cotangents and Meyer's mixed-area shares of a triangle.
+/// computes the angle at p, the two cotangents opposite p's edges and Meyer's mixed-area share.
 ///
-/// Mixed area (Meyer et al. 2003, Fig. 4): a non-obtuse triangle gives corner P the Voronoi share
+/// Mixed area (Meyer et al. 2002, Fig. 4): a non-obtuse triangle gives P the Voronoi share
 /// (|PR|^2 cot Q + |PQ|^2 cot R) / 8; an obtuse triangle gives area/2 to the obtuse corner and
-/// area/4 to the others.
-inline Triangle_terms triangle_terms(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
-                                     const Eigen::Vector3d& p2, bool clamp_cotangents)
+/// area/4 to the others. Cotangents are dot / |cross|, clamped to +-cot(3 deg) when asked.
+inline Corner_terms corner_terms(const Eigen::Vector3d& p, const Eigen::Vector3d& next,
+                                 const Eigen::Vector3d& prev, bool clamp_cotangents)
 {
-  Triangle_terms t;
-  // e[i] is the edge opposite corner i, from p[i+1] to p[i+2].
-  const std::array<Eigen::Vector3d, 3> e{p2 - p1, p0 - p2, p1 - p0};
-  t.area_normal = e[2].cross(-e[1]);
+  Corner_terms t;
+  const Eigen::Vector3d a = next - p, b = prev - p, c = prev - next;
+  t.area_normal = a.cross(b);
   const double twice_area = t.area_normal.norm();
+  const double sq_a = a.squaredNorm(), sq_b = b.squaredNorm(), sq_c = c.squaredNorm();
+  if(is_degenerate_triangle(twice_area, sq_a, sq_b, sq_c)) {
+    t.degenerate = true;
+    return t;
+  }
   t.area = 0.5 * twice_area;
-  const std::array<double, 3> sq{e[0].squaredNorm(), e[1].squaredNorm(), e[2].squaredNorm()};
-  for(int i = 0; i < 3; ++i) {
-    // at corner i the two edges are -e[(i+2)%3] (towards p[i+1]) and e[(i+1)%3] (towards p[i+2])
-    const double lengths = std::sqrt(sq[(i + 1) % 3] * sq[(i + 2) % 3]);
-    if(!(twice_area > degenerate_sine * lengths) || !(lengths > 0)) {
-      t.degenerate = true;
-      return t;
-    }
-    const double dot = -e[(i + 2) % 3].dot(e[(i + 1) % 3]);
-    t.angle[i] = std::atan2(twice_area, dot);
-    double c = dot / twice_area;
-    if(clamp_cotangents)
-      c = std::clamp(c, -max_abs_cotangent, max_abs_cotangent);
-    t.cotangent[i] = c;
-  }
-  int obtuse = -1;
-  for(int i = 0; i < 3; ++i)
-    if(t.angle[i] > 0.5 * M_PI) obtuse = i;
-  for(int i = 0; i < 3; ++i) {
-    if(obtuse < 0) {
-      // corner i: edge to p[i+2] (squared length sq[i+1]) is opposite corner i+1, and so on
-      t.mixed_area[i] = (sq[(i + 1) % 3] * t.cotangent[(i + 1) % 3]
-                         + sq[(i + 2) % 3] * t.cotangent[(i + 2) % 3]) / 8.0;
-    } else {
-      t.mixed_area[i] = (i == obtuse) ? 0.5 * t.area : 0.25 * t.area;
-    }
-  }
+  const double dot_p = a.dot(b), dot_next = -a.dot(c), dot_prev = b.dot(c);
+  t.angle = std::atan2(twice_area, dot_p);
+  auto cot = [&](double dot) {
+    const double value = dot / twice_area;
+    return clamp_cotangents ? std::clamp(value, -max_abs_cotangent, max_abs_cotangent) : value;
+  };
+  t.cot_next = cot(dot_next);
+  t.cot_prev = cot(dot_prev);
+  if(dot_p < 0) t.mixed_area = 0.5 * t.area;
+  else if(dot_next < 0 || dot_prev < 0) t.mixed_area = 0.25 * t.area;
+  else t.mixed_area = (sq_b * t.cot_next + sq_a * t.cot_prev) / 8.0;
   return t;
 }
 

@@ -3,9 +3,14 @@
 #define CGAL_HEAD_FEATURES_INTERNAL_VERTEX_FRAME_H
 
 // What the edge-based one-ring estimators (Watanabe-Belyaev, Taubin, paraboloid fitting,
-// Hildebrandt-Polthier) share beyond the one-ring measures: per-face terms kept from the face pass,
-// the walk over the edges incident to a vertex with their two faces, the tangent frame of the vertex
-// normal, the normal curvature along an edge and the symmetric 2x2 eigenproblem of a tangent tensor.
+// Hildebrandt-Polthier) share: the fan of faces and edges around a vertex with the area-weighted
+// normal, the tangent frame of that normal, the normal curvature along an edge, the symmetric 2x2
+// eigenproblem of a tangent tensor, and the per-vertex loop.
+//
+// The fan is gathered per vertex from the positions, without a face pass: these methods need only
+// the normal, the area and (Watanabe-Belyaev) the angle at v of each incident face, never the
+// cotangents and mixed areas of `corner_terms()`, and on a 1M-vertex mesh the temporary per-face
+// and per-vertex maps of a face pass cost more (fresh pages) than the cross products they save.
 
 #include <CGAL_Head_features/curvature/Curvature_estimate.h>
 #include <CGAL_Head_features/internal/eigen_helpers.h>
@@ -15,106 +20,85 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
+#include <CGAL/Named_function_parameters.h>
 
 #include <boost/graph/graph_traits.hpp>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include <array>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace CGAL_Head_features {
 namespace internal {
 
-/// the terms of one face that the edge-based estimators read: unit normal, area, corner angles.
-/// Corner i is vertex i of the face in the order source(h), target(h), target(next(h)) with
-/// h = halfedge(f, tm), the order `face_corner_index()` relies on.
-struct Face_frame {
+/// one face of the fan around v, seen from its corner at v.
+struct Fan_face {
   Eigen::Vector3d unit_normal = Eigen::Vector3d::Zero();
   double area = 0;
-  std::array<double, 3> angle{};
-  bool degenerate = true;
+  double angle = 0;  ///< the corner angle at v, atan2(|e1 x e2|, e1 . e2) as in `corner_terms()`
 };
 
-inline Face_frame face_frame(const Triangle_terms& t)
-{
-  Face_frame f;
-  f.degenerate = t.degenerate;
-  if(!t.degenerate) {
-    f.unit_normal = t.area_normal / (2.0 * t.area);
-    f.area = t.area;
-    f.angle = t.angle;
+/// the faces and edges around an interior vertex v in the order of `halfedges_around_target`:
+/// edge k runs from v to its k-th neighbour and has face k on its right and face k-1 (cyclically)
+/// on its left, the left face being the one in which the edge runs from v to the neighbour.
+struct Vertex_fan {
+  std::vector<Eigen::Vector3d> edges;  ///< neighbour - v
+  std::vector<Fan_face> faces;
+  Eigen::Vector3d area_normal = Eigen::Vector3d::Zero();  ///< sum of 2 area n of the faces
+  double area = 0;        ///< the area of the incident faces
+  double angle_sum = 0;   ///< filled only when collected `with_angles`
+  bool degenerate = false;
+
+  std::size_t size() const { return edges.size(); }
+  const Fan_face& right_face(std::size_t k) const { return faces[k]; }
+  const Fan_face& left_face(std::size_t k) const { return faces[k == 0 ? faces.size() - 1 : k - 1]; }
+
+  /// gathers the fan of v; `with_angles` adds the corner angles (an atan2 per face).
+  template <class TriangleMesh, class VertexPointMap>
+  void collect(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v, const TriangleMesh& tm,
+               VertexPointMap vpm, bool with_angles)
+  {
+    edges.clear();
+    faces.clear();
+    area_normal.setZero();
+    area = angle_sum = 0;
+    degenerate = false;
+    const Eigen::Vector3d p = to_eigen(get(vpm, v));
+    for(auto h : CGAL::halfedges_around_target(v, tm)) {
+      // face(h) has the corners v, target(next(h)) and source(h), counter-clockwise
+      const Eigen::Vector3d to_previous = to_eigen(get(vpm, source(h, tm))) - p;
+      const Eigen::Vector3d to_next = to_eigen(get(vpm, target(next(h, tm), tm))) - p;
+      const Eigen::Vector3d twice_area_normal = to_next.cross(to_previous);
+      const double twice_area = twice_area_normal.norm();
+      Fan_face f;
+      if(is_degenerate_triangle(twice_area, to_previous.squaredNorm(), to_next.squaredNorm(),
+                                (to_next - to_previous).squaredNorm()))
+        degenerate = true;
+      else {
+        f.unit_normal = twice_area_normal / twice_area;
+        f.area = 0.5 * twice_area;
+        if(with_angles) f.angle = std::atan2(twice_area, to_next.dot(to_previous));
+      }
+      edges.push_back(to_previous);
+      faces.push_back(f);
+      area_normal += twice_area_normal;
+      area += f.area;
+      angle_sum += f.angle;
+    }
   }
-  return f;
-}
 
-/// the corner of face(h) at target(h), in the corner order of `Face_frame`.
-template <class TriangleMesh>
-int face_corner_index(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h, const TriangleMesh& tm)
-{
-  const auto h0 = halfedge(face(h, tm), tm);
-  if(h == h0) return 1;
-  if(h == next(h0, tm)) return 2;
-  return 0;
-}
-
-/// the triangle terms of face f with its corners in `Face_frame` order.
-template <class TriangleMesh, class VertexPointMap>
-Triangle_terms face_triangle_terms(typename boost::graph_traits<TriangleMesh>::face_descriptor f,
-                                   const TriangleMesh& tm, VertexPointMap vpm)
-{
-  const auto h = halfedge(f, tm);
-  return triangle_terms(to_eigen(get(vpm, source(h, tm))), to_eigen(get(vpm, target(h, tm))),
-                        to_eigen(get(vpm, target(next(h, tm), tm))), /* clamp_cotangents */ true);
-}
-
-/// face terms read from a map filled by one pass over all faces (`compute_*_curvatures`).
-template <class FaceFrameMap>
-struct Stored_face_frames {
-  FaceFrameMap map;
-  template <class FaceDescriptor>
-  const Face_frame& operator()(FaceDescriptor f) const { return get(map, f); }
-};
-
-/// face terms computed when asked for (`*_curvatures_at`, which visits one vertex).
-template <class TriangleMesh, class VertexPointMap>
-struct Computed_face_frames {
-  const TriangleMesh& tm;
-  VertexPointMap vpm;
-  template <class FaceDescriptor>
-  Face_frame operator()(FaceDescriptor f) const { return face_frame(face_triangle_terms(f, tm, vpm)); }
-};
-
-/// an edge from the vertex v to a neighbour, with the faces on both sides of it.
-struct Ring_edge {
-  Eigen::Vector3d vector;   ///< neighbour - v
-  Face_frame left, right;   ///< left: the face in which the edge runs from v to the neighbour
-  int left_corner = 0, right_corner = 0;  ///< the corner of v in each face
-
-  double angle_left() const { return left.angle[left_corner]; }
-  double angle_right() const { return right.angle[right_corner]; }
-};
-
-/// calls `visit(const Ring_edge&)` for every edge incident to the interior vertex `v`.
-template <class TriangleMesh, class VertexPointMap, class FaceFrames, class Visit>
-void for_each_ring_edge(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
-                        const TriangleMesh& tm, VertexPointMap vpm, const FaceFrames& face_frames,
-                        Visit&& visit)
-{
-  const Eigen::Vector3d p = to_eigen(get(vpm, v));
-  Ring_edge edge;
-  for(auto h : CGAL::halfedges_around_target(v, tm)) {
-    // h runs neighbour -> v, so its opposite runs v -> neighbour and has the left face
-    const auto out = opposite(h, tm);
-    edge.vector = to_eigen(get(vpm, source(h, tm))) - p;
-    edge.left = face_frames(face(out, tm));
-    edge.right = face_frames(face(h, tm));
-    edge.left_corner = face_corner_index(prev(out, tm), tm);
-    edge.right_corner = face_corner_index(h, tm);
-    visit(static_cast<const Ring_edge&>(edge));
+  /// the status of v before any method-specific check (the rules of `One_ring_measures::status`).
+  Estimate_status status(bool on_border) const
+  {
+    if(faces.empty()) return Estimate_status::isolated;
+    if(on_border) return Estimate_status::boundary;
+    if(degenerate || !(area > 0) || !(area_normal.squaredNorm() > 0)) return Estimate_status::degenerate_neighborhood;
+    return Estimate_status::ok;
   }
-}
+};
 
 /// an orthonormal tangent basis (u, w) of the unit normal n with (u, w, n) right-handed.
 struct Tangent_frame {
@@ -132,6 +116,8 @@ struct Tangent_frame {
 
   Eigen::Vector2d tangent_coordinates(const Eigen::Vector3d& x) const { return {x.dot(u), x.dot(w)}; }
   Eigen::Vector3d from_tangent(const Eigen::Vector2d& t) const { return t.x() * u + t.y() * w; }
+  Eigen::Vector3d to_local(const Eigen::Vector3d& d) const { return {u.dot(d), w.dot(d), n.dot(d)}; }
+  Eigen::Vector3d to_world(const Eigen::Vector3d& l) const { return l.x() * u + l.y() * w + l.z() * n; }
 };
 
 /// the normal curvature along the edge e of the circle through both ends tangent to the plane
@@ -151,7 +137,7 @@ struct Symmetric_2x2_eigen {
   Symmetric_2x2_eigen(double xx, double xy, double yy)
   {
     const double half_trace = 0.5 * (xx + yy), half_gap = 0.5 * (xx - yy);
-    const double radius = std::hypot(half_gap, xy);
+    const double radius = std::sqrt(half_gap * half_gap + xy * xy);
     lambda = half_trace + radius;
     mu = half_trace - radius;
     // (lambda - yy, xy) and (xy, lambda - xx) are both eigenvectors; take the longer one, which
@@ -161,6 +147,26 @@ struct Symmetric_2x2_eigen {
     const double length = d.norm();
     if(length > 0) first_direction = d / length;
   }
+};
+
+/// accumulates the tangent tensor sum_i weight_i t_i t_i^T of tangent directions t_i.
+struct Tangent_tensor {
+  double xx = 0, xy = 0, yy = 0;
+
+  /// adds `weight` along the projection of x on the tangent plane; false if that projection is 0.
+  bool add(double weight, const Eigen::Vector3d& x, const Tangent_frame& frame)
+  {
+    const Eigen::Vector2d t = frame.tangent_coordinates(x);
+    const double squared_length = t.squaredNorm();
+    if(!(squared_length > 0)) return false;
+    const double w = weight / squared_length;
+    xx += w * t.x() * t.x();
+    xy += w * t.x() * t.y();
+    yy += w * t.y() * t.y();
+    return true;
+  }
+
+  Symmetric_2x2_eigen eigen(double scale) const { return {scale * xx, scale * xy, scale * yy}; }
 };
 
 /// writes principal curvatures k1 >= k2 with the tangent direction of k1 (2D, in `frame`), and
@@ -180,58 +186,54 @@ void set_principal_with_directions(double k1, double k2, const Eigen::Vector2d& 
   e.flags |= has_directions;
 }
 
-/// the skeleton of the edge-based estimators: one face pass that fills both the one-ring measures
-/// (status, area-weighted normal, areas) and the per-face terms, then every vertex is evaluated by
-/// `evaluate(v, measures, unit_normal, face_frames, estimate)` and written, failures included.
-template <class GeomTraits, class TriangleMesh, class VertexCurvatureMap, class NamedParameters,
-          class Evaluate>
-Estimation_report run_ring_edge_estimator(const TriangleMesh& tm, VertexCurvatureMap out,
-                                          const NamedParameters& np, const Evaluate& evaluate)
+/// the estimate at one vertex (GUIDE §3.4): fan, status checks, unit normal (the user's
+/// `vertex_normal_map` or the area-weighted one), then `evaluate(v, fan, unit_normal, estimate)`
+/// where the vertex is valid. `fan` is a reused buffer.
+template <class GeomTraits, class TriangleMesh, class NamedParameters, class Evaluate>
+Curvature_estimate<GeomTraits>
+vertex_fan_estimate(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v, const TriangleMesh& tm,
+                    const NamedParameters& np, const Evaluate& evaluate, Vertex_fan& fan)
 {
   const auto vpm = Mesh_geometry<TriangleMesh, NamedParameters>::vertex_point_map(tm, np);
-  auto measures = get(CGAL::dynamic_vertex_property_t<One_ring_measures>(), tm);
-  auto frames = get(CGAL::dynamic_face_property_t<Face_frame>(), tm);
-  for(auto v : vertices(tm))
-    put(measures, v, One_ring_measures());
-  for(auto f : faces(tm)) {
-    const auto h = halfedge(f, tm);
-    const auto v0 = source(h, tm), v1 = target(h, tm), v2 = target(next(h, tm), tm);
-    const Eigen::Vector3d p0 = to_eigen(get(vpm, v0)), p1 = to_eigen(get(vpm, v1)),
-                          p2 = to_eigen(get(vpm, v2));
-    const Triangle_terms t = triangle_terms(p0, p1, p2, /* clamp_cotangents */ true);
-    put(frames, f, face_frame(t));
-    // get() returns a reference for Surface_mesh but a value for some maps: read-modify-write
-    One_ring_measures m0 = get(measures, v0), m1 = get(measures, v1), m2 = get(measures, v2);
-    m0.add_corner(t, 0, p0, p1, p2);
-    m1.add_corner(t, 1, p1, p2, p0);
-    m2.add_corner(t, 2, p2, p0, p1);
-    put(measures, v0, m0);
-    put(measures, v1, m1);
-    put(measures, v2, m2);
-  }
-  const Stored_face_frames<decltype(frames)> face_frames{frames};
-  auto with_faces = [&](auto v, const One_ring_measures& m, const Eigen::Vector3d& n,
-                        Curvature_estimate<GeomTraits>& e) { evaluate(v, m, n, face_frames, e); };
+  Curvature_estimate<GeomTraits> e;
+  fan.collect(v, tm, vpm, Evaluate::needs_angles);
+  e.status = fan.status(static_cast<bool>(CGAL::is_border(v, tm)));
+  if(e.status != Estimate_status::ok) return e;
+  Eigen::Vector3d n = fan.area_normal;
+  if constexpr(Reference_normal<TriangleMesh, NamedParameters>::given)
+    n = to_eigen(get(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_normal_map), v));
+  const double n_norm = n.norm();
+  if(n_norm > 0 && std::isfinite(n_norm))
+    evaluate(v, fan, Eigen::Vector3d(n / n_norm), e);
+  else
+    e.status = Estimate_status::degenerate_neighborhood;
+  return e;
+}
+
+/// the loop of the edge-based estimators: every vertex is evaluated and written, failures included.
+template <class GeomTraits, class TriangleMesh, class VertexCurvatureMap, class NamedParameters,
+          class Evaluate>
+Estimation_report run_vertex_fan_estimator(const TriangleMesh& tm, VertexCurvatureMap out,
+                                           const NamedParameters& np, const Evaluate& evaluate)
+{
+  Vertex_fan fan;
   Estimation_report report;
   for(auto v : vertices(tm)) {
-    const auto e = one_ring_estimate<GeomTraits>(v, tm, get(measures, v), np, with_faces);
+    const auto e = vertex_fan_estimate<GeomTraits>(v, tm, np, evaluate, fan);
     put(out, v, e);
     report.add(e.status);
   }
   return report;
 }
 
-/// the same estimate at the single vertex `v`, from its incident faces only.
+/// the same estimate at the single vertex `v`.
 template <class GeomTraits, class TriangleMesh, class NamedParameters, class Evaluate>
 Curvature_estimate<GeomTraits>
-ring_edge_estimate_at(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
-                      const TriangleMesh& tm, const NamedParameters& np, const Evaluate& evaluate)
+vertex_fan_estimate_at(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v, const TriangleMesh& tm,
+                       const NamedParameters& np, const Evaluate& evaluate)
 {
-  const auto vpm = Mesh_geometry<TriangleMesh, NamedParameters>::vertex_point_map(tm, np);
-  const Computed_face_frames<TriangleMesh, decltype(vpm)> face_frames{tm, vpm};
-  auto with_faces = [&](auto w, const One_ring_measures& m, const Eigen::Vector3d& n,
-                        Curvature_estimate<GeomTraits>& e) { evaluate(w, m, n, face_frames, e); };
-  return one_ring_estimate<GeomTraits>(v, tm, one_ring_measures_at(v, tm, vpm, true), np, with_faces);
+  Vertex_fan fan;
+  return vertex_fan_estimate<GeomTraits>(v, tm, np, evaluate, fan);
 }
 
 } // namespace internal

@@ -292,6 +292,39 @@ std::vector<Exact_curvature> make_torus(double R, double r, std::size_t nu, std:
   return exact;
 }
 
+/// a torus whose parameter rows are offset by half a cell every other row, so that its
+/// triangles are near-equilateral when `nu / nv` matches the aspect of the radii (nv even); the
+/// estimators that average edge curvatures (Watanabe-Belyaev, Taubin) are biased on the
+/// right-angled triangles of `make_torus`.
+template <class Mesh>
+std::vector<Exact_curvature> make_offset_torus(double R, double r, std::size_t nu, std::size_t nv, Mesh& mesh)
+{
+  using Point = typename Mesh::Point;
+  if(nv % 2 != 0) ++nv;
+  std::vector<Point> points;
+  std::vector<Exact_curvature> exact;
+  for(std::size_t i = 0; i < nu; ++i)
+    for(std::size_t j = 0; j < nv; ++j) {
+      const double u = 2 * M_PI * (i + 0.5 * (j % 2)) / nu, v = 2 * M_PI * j / nv;
+      points.emplace_back((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
+      exact.push_back(torus_curvature(R, r, v));
+    }
+  const auto id = [nu, nv](std::size_t i, std::size_t j) { return (i % nu) * nv + j % nv; };
+  std::vector<std::array<std::size_t, 3>> tris;
+  for(std::size_t i = 0; i < nu; ++i)
+    for(std::size_t j = 0; j < nv; ++j) {
+      if(j % 2 == 0) {  // row j + 1 is shifted by +1/2
+        tris.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
+        tris.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+      } else {           // row j is shifted by +1/2
+        tris.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+        tris.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      }
+    }
+  internal::mesh_from_soup(points, tris, mesh);
+  return exact;
+}
+
 /// exact curvatures of the ellipsoid x^2/a^2 + y^2/b^2 + z^2/c^2 = 1 at a point on it.
 inline Exact_curvature ellipsoid_curvature(double a, double b, double c, double x, double y, double z)
 {

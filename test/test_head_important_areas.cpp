@@ -1,0 +1,111 @@
+// Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
+#include <CGAL_Head_features/head/important_areas.h>
+
+#include <CGAL_Head_features/Estimator_registry.h>
+#include <CGAL_Head_features/curvature/meyer_curvatures.h>
+#include <CGAL_Head_features/head/head_frame.h>
+#include <CGAL_Head_features/io/mesh_io.h>
+#include <CGAL_Head_features/selection/vertex_regions.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <iostream>
+
+namespace HF = CGAL_Head_features;
+using HF::Mesh;
+
+TEST(ImportantAreas, SeedNeighbourhoodTable)
+{
+  EXPECT_EQ(HF::seed_neighbourhood_k(8000), 5u);
+  EXPECT_EQ(HF::seed_neighbourhood_k(13000), 5u);
+  EXPECT_EQ(HF::seed_neighbourhood_k(13001), 10u);
+  EXPECT_EQ(HF::seed_neighbourhood_k(20000), 10u);
+  EXPECT_EQ(HF::seed_neighbourhood_k(20001), 15u);
+}
+
+// The seed's recipe on the seed-like head: the issue's prototype found five components (eyes and
+// nose, mouth, both ears, horns and brow); the ears are the two regions far out on either side.
+TEST(ImportantAreas, SeedRecipeOnMannequinSeparatesBothEars)
+{
+  const std::string path = std::string(HF_SAMPLES_DIR) + "/mannequin-devil.off";
+  if(!std::filesystem::exists(path)) GTEST_SKIP() << path << " is missing (run ./setup.sh samples)";
+  Mesh mesh;
+  HF::read_triangle_mesh(path, mesh);
+  const HF::Head_frame_estimate frame = HF::estimate_head_frame(mesh);
+  ASSERT_TRUE(frame.found) << frame.reason;
+
+  auto curvatures = mesh.add_property_map<Mesh::Vertex_index, HF::Estimate>("v:hf_test_curvature").first;
+  HF::compute_meyer_curvatures(mesh, curvatures);
+  auto selected = mesh.add_property_map<Mesh::Vertex_index, std::uint8_t>("v:hf_test_selected", 0).first;
+  const HF::Important_area_report report = HF::detect_important_areas(mesh, curvatures, frame.frame.scale, selected);
+  EXPECT_EQ(report.k, 5u);
+  EXPECT_EQ(report.k_rule, "seed_table");
+  EXPECT_EQ(report.final_dilation_k, 5u);
+  EXPECT_GT(report.n_selected, report.n_thresholded);  // close and dilate grow more than open removes
+
+  auto region = mesh.add_property_map<Mesh::Vertex_index, std::int32_t>("v:hf_test_region", -1).first;
+  const std::size_t n_regions = HF::label_vertex_regions(mesh, selected, region);
+  std::cout << "k " << report.k << ", threshold " << report.threshold << ", thresholded " << report.n_thresholded
+            << ", selected " << report.n_selected << " of " << mesh.number_of_vertices() << ", regions " << n_regions << "\n";
+  EXPECT_GE(n_regions, 4u);
+  EXPECT_LE(n_regions, 8u);
+  std::vector<Eigen::Vector3d> centre(n_regions, Eigen::Vector3d::Zero());
+  std::vector<double> count(n_regions, 0);
+  for(auto v : mesh.vertices())
+    if(region[v] >= 0) {
+      centre[region[v]] += frame.frame.to_canonical(HF::internal::to_eigen(mesh.point(v)));
+      count[region[v]] += 1;
+    }
+  // an ear region: its centre lies beyond half the head size to the side (the face regions are
+  // within a quarter of it from the midline); one on each side, of similar size
+  int right_ear = -1, left_ear = -1;
+  for(std::size_t r = 0; r < n_regions; ++r) {
+    const Eigen::Vector3d c = centre[r] / count[r] / frame.frame.scale;
+    std::cout << "  region " << r << ": " << count[r] << " vertices, centre/scale " << c.transpose() << "\n";
+    if(c.x() > 0.5 && right_ear < 0) right_ear = int(r);
+    if(c.x() < -0.5 && left_ear < 0) left_ear = int(r);
+  }
+  ASSERT_GE(right_ear, 0);
+  ASSERT_GE(left_ear, 0);
+  EXPECT_NEAR(count[right_ear] / count[left_ear], 1.0, 0.2);  // the mesh is mirror-symmetric up to remeshing
+}
+
+// The seed's recipe on a detailed scan with hair: the issue measured ~37 % of the vertices above
+// the average and one merged component. This records that limit of the exact recipe.
+TEST(ImportantAreas, SeedRecipeMergesTheDetailedWaltHead)
+{
+  const std::string path = std::string(HF_SHARED_DATA_DIR) + "/WaltHead.obj";
+  if(!std::filesystem::exists(path)) GTEST_SKIP() << path << " is missing (/work/shared/data)";
+  Mesh mesh;
+  HF::read_triangle_mesh(path, mesh);
+  const HF::Head_frame_estimate frame = HF::estimate_head_frame(mesh);
+  ASSERT_TRUE(frame.found) << frame.reason;
+  auto curvatures = mesh.add_property_map<Mesh::Vertex_index, HF::Estimate>("v:hf_test_curvature").first;
+  HF::compute_meyer_curvatures(mesh, curvatures);
+  auto selected = mesh.add_property_map<Mesh::Vertex_index, std::uint8_t>("v:hf_test_selected", 0).first;
+  const HF::Important_area_report report = HF::detect_important_areas(mesh, curvatures, frame.frame.scale, selected);
+  const double share = double(report.n_thresholded) / double(mesh.number_of_vertices());
+  std::cout << "thresholded share " << share << ", selected " << report.n_selected << "\n";
+  EXPECT_GT(share, 0.30);
+  EXPECT_GT(double(report.n_selected) / double(mesh.number_of_vertices()), 0.8);
+}
+
+TEST(ImportantAreas, RadiusRuleIsResolutionIndependentAndChecksItsInput)
+{
+  const std::string path = std::string(HF_SAMPLES_DIR) + "/mannequin-devil.off";
+  if(!std::filesystem::exists(path)) GTEST_SKIP() << path << " is missing (run ./setup.sh samples)";
+  Mesh mesh;
+  HF::read_triangle_mesh(path, mesh);
+  auto curvatures = mesh.add_property_map<Mesh::Vertex_index, HF::Estimate>("v:hf_test_curvature").first;
+  HF::compute_meyer_curvatures(mesh, curvatures);
+  auto selected = mesh.add_property_map<Mesh::Vertex_index, std::uint8_t>("v:hf_test_selected", 0).first;
+  const double scale = HF::estimate_head_frame(mesh).frame.scale;
+  HF::Important_area_options options;
+  options.neighbourhood = HF::Area_neighbourhood::radius;
+  // the default radius is calibrated so that the radius rule reproduces the seed's k = 5 here
+  EXPECT_EQ(HF::detect_important_areas(mesh, curvatures, scale, selected, options).k, 5u);
+  options.final_dilation = false;
+  EXPECT_EQ(HF::detect_important_areas(mesh, curvatures, scale, selected, options).final_dilation_k, 0u);
+  EXPECT_THROW(HF::detect_important_areas(mesh, curvatures, 0.0, selected, options), HF::Invalid_input);
+}
