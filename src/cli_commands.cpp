@@ -11,6 +11,8 @@ const std::vector<Command>& commands()
     {"render", "draw a PLY mesh coloured by a vertex property (and landmarks) into a PNG", &run_render},
     {"curvature", "per-vertex curvature of a mesh, as PLY properties and CSV", &run_curvature_command},
     {"select", "threshold an evaluation and apply k-ring morphology", &run_select_command},
+    {"auto", "find the important areas and landmarks of a head", &run_auto_command},
+    {"areas", "find the important areas of a head (eyes, nose, lips, ears)", &run_areas_command},
     // subcommands: add one line per subcommand here
   };
   return table;

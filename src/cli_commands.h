@@ -25,6 +25,8 @@ int run_compare(const std::vector<std::string>& args);  // cli_compare.cpp
 int run_render(const std::vector<std::string>& args);  // cli_render.cpp
 int run_curvature_command(const std::vector<std::string>& args);
 int run_select_command(const std::vector<std::string>& args);
+int run_auto_command(const std::vector<std::string>& args);   // cli_head.cpp
+int run_areas_command(const std::vector<std::string>& args);  // cli_head.cpp
 // subcommand entry points: add one declaration per subcommand here
 
 } // namespace cli

@@ -1,0 +1,314 @@
+// Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_HEAD_FEATURES_AREA_SEPARATION_H
+#define CGAL_HEAD_FEATURES_AREA_SEPARATION_H
+
+// Separation of the important areas of a head into eyes, nose, lips and ears (seed 000 §3.3):
+// the ears are the selected components far out to the side, the rest of the face selection is
+// cut by heights taken from the midline profile (nose root, nose tip, nose base) and by the
+// symmetry plane. All rules work in the head frame and in multiples of the head size.
+
+#include <CGAL_Head_features/exceptions.h>
+#include <CGAL_Head_features/head/head_frame.h>
+#include <CGAL_Head_features/internal/eigen_helpers.h>
+#include <CGAL_Head_features/selection/vertex_regions.h>
+
+#include <CGAL/boost/graph/properties.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace CGAL_Head_features {
+
+/// \ingroup HF_head
+/// the per-vertex area labels written to regions.ply.
+enum Head_area : std::int32_t { no_area = 0, right_eye = 1, left_eye = 2, nose = 3, lips = 4, right_ear = 5, left_ear = 6 };
+constexpr int number_of_head_areas = 7;
+
+/// \ingroup HF_head
+/// returns "none", "right_eye", ... for a `Head_area` value.
+inline const char* head_area_name(int area)
+{
+  static const char* names[number_of_head_areas] = {"none", "right_eye", "left_eye", "nose", "lips", "right_ear", "left_ear"};
+  return area >= 0 && area < number_of_head_areas ? names[area] : "invalid";
+}
+
+/// \ingroup HF_head
+/// how the face selection is cut into eyes, nose and lips (seed 000 §3.3).
+enum class Area_separation_method {
+  distances,   ///< method 1: eye/nose boundary half way from the tip up to the top of the face selection, nose/lips boundary two thirds of the way down to its bottom
+  nose_region  ///< method 2: the nose is the box from the nose root down to the nose base and the nose width
+};
+
+/// \ingroup HF_head
+/// options of `separate_head_areas()`; lengths are fractions of the head size or of the nose length.
+struct Area_separation_options {
+  Area_separation_method method = Area_separation_method::nose_region;
+  /// an ear component's centroid lies farther than this from the symmetry plane (head sizes):
+  /// ears sit at ~0.75, the face parts within 0.3 (measured on mannequin-devil).
+  double ear_min_lateral = 0.5;
+  /// the nose half width as a fraction of the nose length (root to tip height): adult noses are
+  /// ~35 mm wide and ~50 mm long (Farkas' anthropometric norms), so ~0.35; a little more keeps the alae.
+  double nose_half_width = 0.45;
+  /// the eye areas reach this many nose lengths above the nose root (the brow is not an eye).
+  double eye_above_root = 0.6;
+  /// the face parts lie within this many head sizes of the symmetry plane.
+  double face_max_lateral = 0.55;
+  /// ... and at most this many head sizes behind the nose tip (the outer eye corners of the
+  /// sample heads lie 0.4-0.65 behind it, the cheeks and ears farther back).
+  double face_depth = 0.7;
+};
+
+/// \ingroup HF_head
+/// the midline profile points, vertex indices (`no_vertex` when not found) and canonical positions.
+struct Face_profile {
+  static constexpr std::size_t no_vertex = std::numeric_limits<std::size_t>::max();
+  std::size_t nose_tip = no_vertex, nose_root = no_vertex, nose_base = no_vertex, chin = no_vertex;
+  Eigen::Vector3d tip, root, base, chin_point;   ///< canonical coordinates (x right, y forward, z up)
+  double nose_length = 0;                        ///< root height - tip height
+  std::vector<std::string> problems;             ///< why a point is missing
+};
+
+/// \ingroup HF_head
+/// what `separate_head_areas()` found.
+struct Area_separation_report {
+  Face_profile profile;
+  std::array<std::size_t, number_of_head_areas> vertex_count{};
+  std::size_t n_components = 0;
+  int right_ear_component = -1, left_ear_component = -1;
+  double eye_nose_boundary = 0, nose_lips_boundary = 0;  ///< heights (canonical z) used for the cuts
+  double nose_half_width = 0;
+};
+
+namespace internal {
+
+// a bin index per height; the front of the profile in a bin is its most forward vertex
+struct Front_profile {
+  double z0 = 0, bin = 1;
+  std::vector<double> front;
+  std::vector<std::size_t> vertex;
+};
+
+inline Front_profile front_profile(const std::vector<Eigen::Vector3d>& canonical, const std::vector<std::size_t>& midline,
+                                   double z_lo, double z_hi, double bin)
+{
+  Front_profile p;
+  p.z0 = z_lo;
+  p.bin = bin;
+  const std::size_t n = std::size_t(std::max(1.0, std::ceil((z_hi - z_lo) / bin)));
+  p.front.assign(n, -std::numeric_limits<double>::infinity());
+  p.vertex.assign(n, Face_profile::no_vertex);
+  for(std::size_t m : midline) {
+    const Eigen::Vector3d& c = canonical[m];
+    if(c.z() < z_lo || c.z() >= z_hi) continue;
+    const std::size_t b = std::min(n - 1, std::size_t((c.z() - z_lo) / bin));
+    if(c.y() > p.front[b]) {
+      p.front[b] = c.y();
+      p.vertex[b] = m;
+    }
+  }
+  return p;
+}
+
+// the deepest concavity of a profile: the bin whose front lies farthest behind the lower of the
+// highest fronts on either side of it (a valley between two ridges, e.g. the sellion between the
+// nose and the forehead); bins without vertices (holes) are skipped
+inline std::size_t deepest_valley(const Front_profile& p)
+{
+  const std::size_t n = p.front.size();
+  std::vector<double> left(n, -std::numeric_limits<double>::infinity()), right = left;
+  for(std::size_t b = 1; b < n; ++b) left[b] = std::max(left[b - 1], p.front[b - 1]);
+  for(std::size_t b = n - 1; b-- > 0;) right[b] = std::max(right[b + 1], p.front[b + 1]);
+  double best = 0;
+  std::size_t vertex = Face_profile::no_vertex;
+  for(std::size_t b = 0; b < n; ++b) {
+    if(p.vertex[b] == Face_profile::no_vertex) continue;
+    const double depth = std::min(left[b], right[b]) - p.front[b];
+    if(std::isfinite(depth) && depth > best) {
+      best = depth;
+      vertex = p.vertex[b];
+    }
+  }
+  return vertex;
+}
+
+} // namespace internal
+
+/// \ingroup HF_head
+/// finds the midline profile points of a face given in canonical coordinates: the nose root
+/// (the deepest valley of the front profile from the tip up to 0.65 head sizes above it; the
+/// sellion lies 0.43-0.46 above it on the sample heads, the brow and horns farther up), the nose
+/// base (the deepest valley within 0.7 nose lengths below the tip) and the chin (the gnathion:
+/// the midline vertex farthest out in the forward-down diagonal within half a nose length below
+/// and behind the pogonion, the most forward midline vertex 0.9 to 2.2 nose lengths below the nose base).
+inline Face_profile find_face_profile(const std::vector<Eigen::Vector3d>& canonical, std::size_t nose_tip,
+                                      double scale, double midline_band)
+{
+  Face_profile profile;
+  if(nose_tip >= canonical.size()) {
+    profile.problems.push_back("no nose tip");
+    return profile;
+  }
+  profile.nose_tip = nose_tip;
+  profile.tip = canonical[nose_tip];
+  // the front half of the midline only: a height bin without a face vertex must stay empty
+  // rather than take the back of the head as its "front"
+  std::vector<std::size_t> midline;
+  for(std::size_t i = 0; i < canonical.size(); ++i)
+    if(std::abs(canonical[i].x() - canonical[nose_tip].x()) <= midline_band && canonical[i].y() > canonical[nose_tip].y() - 0.8 * scale)
+      midline.push_back(i);
+  const double bin = std::max(0.01 * scale, midline_band);
+  const Eigen::Vector3d& t = profile.tip;
+
+  // a face-only scan may end at the brow, with the forehead's rise beyond 0.65: look farther then
+  for(const double reach : {0.65, 1.0}) {
+    profile.nose_root = internal::deepest_valley(internal::front_profile(canonical, midline, t.z(), t.z() + reach * scale, bin));
+    if(profile.nose_root != Face_profile::no_vertex) break;
+  }
+  if(profile.nose_root == Face_profile::no_vertex) {
+    profile.problems.push_back("nose_root: the midline profile above the nose tip has no valley");
+    return profile;
+  }
+  profile.root = canonical[profile.nose_root];
+  profile.nose_length = profile.root.z() - t.z();
+  const double L = profile.nose_length;
+
+  profile.nose_base = internal::deepest_valley(internal::front_profile(canonical, midline, t.z() - 0.7 * L, t.z(), bin));
+  if(profile.nose_base == Face_profile::no_vertex) {
+    profile.problems.push_back("nose_base: the midline profile below the nose tip has no valley");
+    return profile;
+  }
+  profile.base = canonical[profile.nose_base];
+
+  // the pogonion first (most forward below the lower lip), then the gnathion near it
+  std::size_t pogonion = Face_profile::no_vertex;
+  double best = -std::numeric_limits<double>::infinity();
+  for(std::size_t m : midline) {
+    const Eigen::Vector3d& c = canonical[m];
+    if(c.z() > profile.base.z() - 0.9 * L || c.z() < profile.base.z() - 2.2 * L) continue;
+    if(c.y() > best) best = c.y(), pogonion = m;
+  }
+  best = -std::numeric_limits<double>::infinity();
+  if(pogonion != Face_profile::no_vertex)
+    for(std::size_t m : midline) {
+      const Eigen::Vector3d& c = canonical[m];
+      const Eigen::Vector3d& g = canonical[pogonion];
+      if(c.z() > g.z() || c.z() < g.z() - 0.5 * L || c.y() < g.y() - 0.5 * L) continue;
+      if(const double diagonal = c.y() - c.z(); diagonal > best) best = diagonal, profile.chin = m;
+    }
+  if(profile.chin == Face_profile::no_vertex)
+    profile.problems.push_back("chin: no midline vertex in front below the mouth");
+  else
+    profile.chin_point = canonical[profile.chin];
+  return profile;
+}
+
+/// \ingroup HF_head
+/// labels the important areas (`selection`, from `detect_important_areas()`) of a head with
+/// `Head_area` values in `areas`: components whose centroid lies beyond `ear_min_lateral` head
+/// sizes from the symmetry plane are the ears (the largest on each side); the remaining selected
+/// vertices in front of the head centre and within `face_max_lateral` are the face, cut by
+/// `options.method` (seed 000 §3.3) with the eyes right and left of the symmetry plane.
+///
+/// \tparam VertexSelectionMap a `ReadablePropertyMap`, vertex -> `bool` or an integer type
+/// \tparam VertexAreaMap a `ReadWritePropertyMap`, vertex -> `std::int32_t`
+template <class TriangleMesh, class VertexSelectionMap, class VertexAreaMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Area_separation_report separate_head_areas(const TriangleMesh& tm, const Head_frame& frame, std::size_t nose_tip,
+                                           VertexSelectionMap selection, VertexAreaMap areas,
+                                           const Area_separation_options& options = {},
+                                           const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using Geometry = internal::Mesh_geometry<TriangleMesh, NamedParameters>;
+  const auto vpm = Geometry::vertex_point_map(tm, np);
+  const auto index = get(CGAL::vertex_index, tm);
+  const std::size_t n = num_vertices(tm);
+  std::vector<Eigen::Vector3d> canonical(n);
+  for(auto v : vertices(tm)) canonical[get(index, v)] = frame.to_canonical(internal::to_eigen(get(vpm, v)));
+
+  Area_separation_report report;
+  double edge_sum = 0;
+  std::size_t n_edges = 0;
+  for(auto e : edges(tm)) {
+    edge_sum += (canonical[get(index, source(e, tm))] - canonical[get(index, target(e, tm))]).norm();
+    ++n_edges;
+  }
+  const double mean_edge = n_edges ? edge_sum / double(n_edges) : 0;
+  // a vertex in nearly every height bin, narrow next to the nose
+  report.profile = find_face_profile(canonical, nose_tip, frame.scale, std::max(0.02 * frame.scale, mean_edge));
+
+  auto component = get(CGAL::dynamic_vertex_property_t<std::int32_t>(), tm);
+  report.n_components = label_vertex_regions(tm, selection, component);
+  std::vector<Eigen::Vector3d> centre(report.n_components, Eigen::Vector3d::Zero());
+  std::vector<std::size_t> size(report.n_components, 0);
+  for(auto v : vertices(tm)) {
+    const std::int32_t c = get(component, v);
+    if(c < 0) continue;
+    centre[c] += canonical[get(index, v)];
+    ++size[c];
+  }
+  for(std::size_t c = 0; c < report.n_components; ++c) {
+    centre[c] /= double(size[c]);
+    const double lateral = centre[c].x() / frame.scale;
+    // components come sorted by size, so the first on each side is the largest
+    if(lateral > options.ear_min_lateral && report.right_ear_component < 0) report.right_ear_component = int(c);
+    if(lateral < -options.ear_min_lateral && report.left_ear_component < 0) report.left_ear_component = int(c);
+  }
+
+  const Face_profile& p = report.profile;
+  const bool have_nose = p.nose_root != Face_profile::no_vertex && p.nose_base != Face_profile::no_vertex;
+  double z_top = -std::numeric_limits<double>::infinity(), z_bottom = std::numeric_limits<double>::infinity();
+  auto in_face = [&](std::size_t i, std::int32_t c) {
+    const Eigen::Vector3d& q = canonical[i];
+    return c >= 0 && c != report.right_ear_component && c != report.left_ear_component && q.y() > p.tip.y() - options.face_depth * frame.scale &&
+           std::abs(q.x()) < options.face_max_lateral * frame.scale;
+  };
+  for(auto v : vertices(tm)) {
+    const std::size_t i = get(index, v);
+    if(!in_face(i, get(component, v))) continue;
+    z_top = std::max(z_top, canonical[i].z());
+    z_bottom = std::min(z_bottom, canonical[i].z());
+  }
+  const double z_tip = p.tip.z();
+  double eye_top = std::numeric_limits<double>::infinity();
+  if(options.method == Area_separation_method::distances || !have_nose) {
+    report.eye_nose_boundary = z_tip + 0.5 * (z_top - z_tip);
+    report.nose_lips_boundary = z_tip - 2.0 / 3.0 * (z_tip - z_bottom);
+    report.nose_half_width = std::numeric_limits<double>::infinity();
+  } else {
+    report.eye_nose_boundary = p.root.z();
+    report.nose_lips_boundary = p.base.z();
+    report.nose_half_width = options.nose_half_width * p.nose_length;
+    eye_top = p.root.z() + options.eye_above_root * p.nose_length;
+  }
+
+  for(auto v : vertices(tm)) {
+    const std::size_t i = get(index, v);
+    const std::int32_t c = get(component, v);
+    std::int32_t area = no_area;
+    if(c >= 0 && c == report.right_ear_component) area = right_ear;
+    else if(c >= 0 && c == report.left_ear_component) area = left_ear;
+    else if(in_face(i, c)) {
+      const Eigen::Vector3d& q = canonical[i];
+      const bool nose_wide = std::abs(q.x()) <= report.nose_half_width;
+      if(q.z() < report.nose_lips_boundary) area = lips;
+      else if(options.method == Area_separation_method::nose_region && have_nose) {
+        if(nose_wide && q.z() <= report.eye_nose_boundary) area = nose;
+        else if(q.z() <= eye_top && q.z() >= report.nose_lips_boundary + 0.5 * (z_tip - report.nose_lips_boundary))
+          area = q.x() > 0 ? right_eye : left_eye;
+      } else if(q.z() < report.eye_nose_boundary) area = nose;
+      else area = q.x() > 0 ? right_eye : left_eye;
+    }
+    put(areas, v, area);
+    ++report.vertex_count[area];
+  }
+  return report;
+}
+
+} // namespace CGAL_Head_features
+
+#endif // CGAL_HEAD_FEATURES_AREA_SEPARATION_H

@@ -1,0 +1,15 @@
+// Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_HEAD_FEATURES_HEAD_H
+#define CGAL_HEAD_FEATURES_HEAD_H
+
+// The head pipeline in one include: frame, important areas, their separation, control points,
+// landmark files and scoring.
+
+#include <CGAL_Head_features/head/area_separation.h>
+#include <CGAL_Head_features/head/control_points.h>
+#include <CGAL_Head_features/head/head_frame.h>
+#include <CGAL_Head_features/head/important_areas.h>
+#include <CGAL_Head_features/head/landmark_scoring.h>
+#include <CGAL_Head_features/head/landmarks.h>
+
+#endif // CGAL_HEAD_FEATURES_HEAD_H

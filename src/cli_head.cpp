@@ -1,0 +1,91 @@
+// Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
+// `head_features auto` (areas and landmarks) and `head_features areas` (areas only).
+
+#include "cli_commands.h"
+#include "cli_common.h"
+#include "head_pipeline.h"
+
+#include <chrono>
+#include <iostream>
+
+namespace CGAL_Head_features {
+namespace cli {
+
+namespace {
+
+int head_command(const std::vector<std::string>& raw, const std::string& command, bool landmarks)
+{
+  const std::vector<Flag> flags{
+      {"o", true, false, "output directory (created if needed)"},
+      {"up", true, false, "the input's up axis (+x, -y, ...); with --forward, skips the frame estimate"},
+      {"forward", true, false, "the input's forward axis (out of the face)"},
+      {"frame", true, false, "auto (default): estimate the head frame"},
+      {"separation", true, false, "nose_region (seed method 2, default) or distances (seed method 1)"},
+      {"quiet", false, false, "no progress and no summary"}};
+  const Arguments args(raw, flags);
+  if(args.help_requested()) {
+    std::cout << help_text("head_features " + command + " IN -o OUTDIR [--up AXIS --forward AXIS] [--frame auto] "
+                           "[--separation nose_region|distances] [--quiet]",
+                           landmarks ? "Finds the important areas of a head (eyes, nose, lips, ears) and its control "
+                                       "points; writes regions.ply/png, landmarks.json/pp/csv/png and report.json."
+                                     : "Finds the important areas of a head (eyes, nose, lips, ears); writes "
+                                       "regions.ply, regions.png and report.json.",
+                           flags);
+    return exit_ok;
+  }
+  const std::string input = required_input(args, command);
+  const auto output = args.get("o");
+  if(!output) throw Usage_error(command + ": missing -o OUTDIR");
+  Head_pipeline_options options;
+  if(args.has("up") != args.has("forward")) throw Usage_error(command + ": give both --up and --forward, or neither");
+  const std::string frame_mode = args.get_or("frame", args.has("up") ? "given" : "auto");
+  if(frame_mode != "auto" && frame_mode != "given") throw Usage_error(command + ": --frame must be auto");
+  if(frame_mode == "auto" && args.has("up")) throw Usage_error(command + ": --frame auto contradicts --up/--forward");
+  if(args.has("up")) {
+    try {
+      options.frame.up = parse_axis(*args.get("up"));
+      options.frame.forward = parse_axis(*args.get("forward"));
+    } catch(const Invalid_input& e) {
+      throw Usage_error(e.what());
+    }
+    if(std::abs(options.frame.up->dot(*options.frame.forward)) > 1e-9)
+      throw Usage_error(command + ": --up and --forward must be perpendicular axes");
+  }
+  const std::string separation = args.get_or("separation", "nose_region");
+  if(separation == "distances") options.separation.method = Area_separation_method::distances;
+  else if(separation != "nose_region") throw Usage_error(command + ": --separation must be nose_region or distances");
+  options.find_landmarks = landmarks;
+
+  Progress progress(args.has("quiet"));
+  progress.step("reading");
+  const auto start = std::chrono::steady_clock::now();
+  Mesh mesh;
+  const Read_report read = read_triangle_mesh(input, mesh);
+  const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  progress.step("finding the head");
+  const Head_pipeline_result result = run_head_pipeline(mesh, options);
+  if(!result.frame.found) {
+    const std::string& r = result.frame.reason;
+    throw Task_failed(r.rfind("no head found", 0) == 0 ? r : "no head found: " + r);
+  }
+  progress.step("writing");
+  write_head_outputs(*output, input, mesh, read, result, {{"read", read_seconds}}, landmarks);
+  progress.done();
+  if(!args.has("quiet")) {
+    std::cout << command << ": frame " << result.frame.method << " (confidence " << result.frame.confidence << "), k "
+              << result.areas.k << ", areas";
+    for(int a = 1; a < number_of_head_areas; ++a) std::cout << ' ' << head_area_name(a) << ' ' << result.separation.vertex_count[a];
+    if(landmarks)
+      std::cout << "; landmarks " << result.landmarks.landmarks.size() << " found, " << result.landmarks.missing.size() << " missing";
+    std::cout << "\n";
+  }
+  return exit_ok;
+}
+
+} // namespace
+
+int run_auto_command(const std::vector<std::string>& args) { return head_command(args, "auto", true); }
+int run_areas_command(const std::vector<std::string>& args) { return head_command(args, "areas", false); }
+
+} // namespace cli
+} // namespace CGAL_Head_features

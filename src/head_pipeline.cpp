@@ -1,0 +1,196 @@
+// Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
+#include "head_pipeline.h"
+
+#include "atomic_output.h"
+#include "colour_maps.h"
+#include "mesh_render.h"
+
+#include <CGAL_Head_features/curvature/meyer_curvatures.h>
+#include <CGAL_Head_features/io/scalar_export.h>
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace CGAL_Head_features {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string vector_json(const Eigen::Vector3d& v)
+{
+  return "[" + internal::json_number(v.x()) + ", " + internal::json_number(v.y()) + ", " + internal::json_number(v.z()) + "]";
+}
+
+std::string frame_json(const Head_frame_estimate& f)
+{
+  std::ostringstream os;
+  os << "{\"found\": " << (f.found ? "true" : "false") << ", \"method\": \"" << f.method << "\", \"confidence\": "
+     << internal::json_number(f.confidence) << ", \"reason\": \"" << internal::json_escape(f.reason)
+     << "\", \"origin\": " << vector_json(f.frame.origin) << ", \"right\": " << vector_json(f.frame.right)
+     << ", \"forward\": " << vector_json(f.frame.forward) << ", \"up\": " << vector_json(f.frame.up)
+     << ", \"scale\": " << internal::json_number(f.frame.scale)
+     << ", \"symmetry_residual\": " << internal::json_number(f.symmetry_residual)
+     << ", \"nose_protrusion\": " << internal::json_number(f.nose_protrusion) << "}";
+  return os.str();
+}
+
+render::Rgb area_colour(int area)
+{
+  return area == no_area ? render::unlabelled_colour : render::categorical_colour(area);
+}
+
+} // namespace
+
+Head_pipeline_result run_head_pipeline(const Mesh& mesh, const Head_pipeline_options& options)
+{
+  Head_pipeline_result result;
+  const std::size_t n = mesh.number_of_vertices();
+  if(n != mesh.num_vertices()) throw Invalid_input("run_head_pipeline: the mesh has removed vertices (collect garbage first)");
+
+  auto start = Clock::now();
+  result.frame = estimate_head_frame(mesh, options.frame);
+  result.timings.emplace_back("frame", seconds_since(start));
+  if(!result.frame.found) return result;
+  const Head_frame& frame = result.frame.frame;
+  if(result.frame.method == "auto") {
+    result.nose_tip_vertex = result.frame.nose_tip_vertex;
+  } else {
+    // a stated frame has no symmetry fit: the seed's rule, the most forward vertex
+    double best = -std::numeric_limits<double>::infinity();
+    for(auto v : mesh.vertices())
+      if(const double y = frame.to_canonical(internal::to_eigen(mesh.point(v))).y(); y > best) best = y, result.nose_tip_vertex = v.idx();
+  }
+
+  start = Clock::now();
+  Mesh work = mesh;  // the estimator's property maps must not show up in the caller's mesh
+  auto curvatures = work.add_property_map<Mesh::Vertex_index, Estimate>("v:hf_head_curvature").first;
+  compute_meyer_curvatures(work, curvatures);
+  result.timings.emplace_back("curvature", seconds_since(start));
+
+  start = Clock::now();
+  auto selected = work.add_property_map<Mesh::Vertex_index, std::uint8_t>("v:hf_head_selected", 0).first;
+  result.areas = detect_important_areas(work, curvatures, frame.scale, selected, options.areas);
+  result.timings.emplace_back("important_areas", seconds_since(start));
+
+  start = Clock::now();
+  auto areas = work.add_property_map<Mesh::Vertex_index, std::int32_t>("v:hf_head_area", 0).first;
+  result.separation = separate_head_areas(work, frame, result.nose_tip_vertex, selected, areas, options.separation);
+  result.area_of_vertex.resize(n);
+  result.selected.resize(n);
+  for(auto v : work.vertices()) {
+    result.area_of_vertex[v.idx()] = areas[v];
+    result.selected[v.idx()] = selected[v];
+  }
+  result.timings.emplace_back("area_separation", seconds_since(start));
+
+  if(options.find_landmarks) {
+    start = Clock::now();
+    std::vector<double> abs_mean(n, std::numeric_limits<double>::quiet_NaN());
+    for(auto v : work.vertices())
+      if(curvatures[v].is_valid()) abs_mean[v.idx()] = std::abs(curvatures[v].mean);
+    result.landmarks = find_control_points(work, frame, result.separation.profile, result.area_of_vertex, abs_mean,
+                                           options.control_points);
+    result.timings.emplace_back("control_points", seconds_since(start));
+  }
+  return result;
+}
+
+std::int64_t file_vertex_of(const Read_report& read, std::int64_t v)
+{
+  if(v < 0 || read.mesh_to_file.empty()) return v;
+  return std::size_t(v) < read.mesh_to_file.size() ? read.mesh_to_file[std::size_t(v)] : -1;
+}
+
+void write_head_outputs(const std::filesystem::path& output_directory, const std::filesystem::path& input_path,
+                        const Mesh& mesh, const Read_report& read, const Head_pipeline_result& result,
+                        const std::vector<std::pair<std::string, double>>& extra_timings, bool write_landmarks)
+{
+  namespace fs = std::filesystem;
+  const fs::path out = prepare_output_directory(output_directory, {input_path});
+  const Head_frame& frame = result.frame.frame;
+  std::vector<std::pair<std::string, double>> timings = extra_timings;
+
+  auto start = Clock::now();
+  {
+    Mesh labelled = mesh;
+    auto label = labelled.add_property_map<Mesh::Vertex_index, std::int32_t>("v:label", 0).first;
+    for(auto v : labelled.vertices()) label[v] = result.area_of_vertex[v.idx()];
+    export_colors(labelled, [&](Mesh::Vertex_index v) {
+      const render::Rgb c = area_colour(result.area_of_vertex[v.idx()]);
+      return CGAL::IO::Color(c.r, c.g, c.b);
+    });
+    write_file_atomically(out / "regions.ply", [&](std::ostream& os) {
+      write_ply(os, labelled, true, "head areas: label 0 none, 1 right_eye, 2 left_eye, 3 nose, 4 lips, 5 right_ear, 6 left_ear");
+    }, true, {input_path});
+  }
+  timings.emplace_back("write_regions_ply", seconds_since(start));
+
+  start = Clock::now();
+  std::vector<render::Rgb> colours(mesh.number_of_vertices());
+  for(std::size_t i = 0; i < colours.size(); ++i) colours[i] = area_colour(result.area_of_vertex[i]);
+  const std::vector<render::View> views{render::front_view(frame.forward, frame.up),
+                                        render::side_view(frame.forward, frame.up, true)};
+  render::Render_options render_options;
+  render_options.width = render_options.height = 600;
+  render_options.title = "important areas: " + input_path.filename().string();
+  std::vector<render::Labelled_point> area_points;
+  for(int a = 1; a < number_of_head_areas; ++a) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    std::size_t count = 0;
+    for(auto v : mesh.vertices())
+      if(result.area_of_vertex[v.idx()] == a) sum += internal::to_eigen(mesh.point(v)), ++count;
+    if(count) area_points.push_back({sum / double(count), head_area_name(a), area_colour(a)});
+  }
+  render::save_png(out / "regions.png", render::render_views(mesh, colours, views, area_points, render_options));
+  timings.emplace_back("write_regions_png", seconds_since(start));
+
+  if(write_landmarks) {
+    start = Clock::now();
+    Landmark_set in_file = result.landmarks;
+    for(auto& l : in_file.landmarks) l.vertex = file_vertex_of(read, l.vertex);
+    const std::string units = "input units (head size " + internal::json_number(frame.scale) + ")";
+    write_file_atomically(out / "landmarks.json", [&](std::ostream& os) {
+      write_landmarks_json(os, in_file, {"\"frame\": " + frame_json(result.frame), "\"units\": \"" + internal::json_escape(units) + "\"",
+                                         "\"mesh\": \"" + internal::json_escape(input_path.filename().string()) + "\""});
+    }, false, {input_path});
+    write_file_atomically(out / "landmarks.pp", [&](std::ostream& os) { write_landmarks_pp(os, in_file, input_path.filename().string()); },
+                          false, {input_path});
+    write_file_atomically(out / "landmarks.csv", [&](std::ostream& os) { write_landmarks_csv(os, in_file); }, false, {input_path});
+    std::vector<render::Labelled_point> points;
+    for(const auto& l : in_file.landmarks) points.push_back({l.position, l.name, render::Rgb{220, 30, 30}});
+    render::Render_options landmark_options = render_options;
+    landmark_options.title = "landmarks: " + input_path.filename().string();
+    landmark_options.point_radius_pixels = 4;
+    render::save_png(out / "landmarks.png", render::render_views(mesh, colours, views, points, landmark_options));
+    timings.emplace_back("write_landmarks", seconds_since(start));
+  }
+
+  write_file_atomically(out / "report.json", [&](std::ostream& os) {
+    os << "{\n \"input\": \"" << internal::json_escape(input_path.string()) << "\",\n \"vertices\": " << mesh.number_of_vertices()
+       << ",\n \"frame\": " << frame_json(result.frame) << ",\n \"important_areas\": {\"k\": " << result.areas.k
+       << ", \"k_rule\": \"" << result.areas.k_rule << "\", \"final_dilation_k\": " << result.areas.final_dilation_k
+       << ", \"threshold\": " << internal::json_number(result.areas.threshold) << ", \"thresholded\": " << result.areas.n_thresholded
+       << ", \"selected\": " << result.areas.n_selected << ", \"components\": " << result.separation.n_components << "},\n \"areas\": {";
+    for(int a = 0; a < number_of_head_areas; ++a)
+      os << (a ? ", " : "") << "\"" << head_area_name(a) << "\": " << result.separation.vertex_count[a];
+    os << "},\n \"boundaries\": {\"eye_nose\": " << internal::json_number(result.separation.eye_nose_boundary)
+       << ", \"nose_lips\": " << internal::json_number(result.separation.nose_lips_boundary)
+       << ", \"nose_half_width\": " << internal::json_number(result.separation.nose_half_width) << ", \"units\": \"canonical z / x\"},\n";
+    os << " \"landmarks_found\": " << result.landmarks.landmarks.size() << ",\n \"landmarks_missing\": " << result.landmarks.missing.size()
+       << ",\n \"timings_seconds\": {";
+    std::vector<std::pair<std::string, double>> all = result.timings;
+    all.insert(all.begin(), extra_timings.begin(), extra_timings.end());
+    all.insert(all.end(), timings.begin() + std::ptrdiff_t(extra_timings.size()), timings.end());
+    for(std::size_t i = 0; i < all.size(); ++i) os << (i ? ", " : "") << "\"" << all[i].first << "\": " << internal::json_number(all[i].second);
+    os << "}\n}\n";
+  }, false, {input_path});
+}
+
+} // namespace CGAL_Head_features

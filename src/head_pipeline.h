@@ -1,0 +1,58 @@
+// Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_HEAD_FEATURES_SRC_HEAD_PIPELINE_H
+#define CGAL_HEAD_FEATURES_SRC_HEAD_PIPELINE_H
+
+// The automatic head pipeline on the concrete mesh type: frame, important areas (seed recipe),
+// area separation, control points, and the files of `head_features auto` / `areas`.
+
+#include <CGAL_Head_features/Estimator_registry.h>
+#include <CGAL_Head_features/head/head.h>
+#include <CGAL_Head_features/io/mesh_io.h>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL_Head_features {
+
+/// options of `run_head_pipeline()`.
+struct Head_pipeline_options {
+  Head_frame_options frame;             ///< `frame.up` / `frame.forward` set = method "given"
+  Important_area_options areas;         ///< the seed recipe by default
+  Area_separation_options separation;
+  Control_point_options control_points;
+  bool find_landmarks = true;
+};
+
+/// what `run_head_pipeline()` computed; `areas_of_vertex` and landmark vertices are mesh indices
+/// until `translate_to_file_vertices()`.
+struct Head_pipeline_result {
+  Head_frame_estimate frame;
+  std::size_t nose_tip_vertex = Face_profile::no_vertex;
+  Important_area_report areas;
+  Area_separation_report separation;
+  std::vector<std::int32_t> area_of_vertex;  ///< `Head_area` per mesh vertex index
+  std::vector<std::uint8_t> selected;        ///< the important-area selection per mesh vertex index
+  Landmark_set landmarks;                    ///< vertex = mesh vertex index
+  std::vector<std::pair<std::string, double>> timings;  ///< step name, seconds
+};
+
+/// runs frame estimation, Meyer curvature, important areas, separation and control points. When
+/// no head is found, returns after the frame step with `frame.found == false`.
+Head_pipeline_result run_head_pipeline(const Mesh& mesh, const Head_pipeline_options& options = {});
+
+/// the file vertex index of mesh vertex `v` (`mesh_to_file`, or `v` itself when it is empty).
+std::int64_t file_vertex_of(const Read_report& read, std::int64_t v);
+
+/// writes OUTDIR/regions.ply, regions.png, report.json and (when landmarks were looked for)
+/// landmarks.json, landmarks.pp, landmarks.csv and landmarks.png; `extra_timings` (e.g. reading)
+/// go first in report.json.
+void write_head_outputs(const std::filesystem::path& output_directory, const std::filesystem::path& input_path,
+                        const Mesh& mesh, const Read_report& read, const Head_pipeline_result& result,
+                        const std::vector<std::pair<std::string, double>>& extra_timings, bool write_landmarks);
+
+} // namespace CGAL_Head_features
+
+#endif // CGAL_HEAD_FEATURES_SRC_HEAD_PIPELINE_H

@@ -1,0 +1,272 @@
+// Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
+#include "head_pipeline.h"
+
+#include <CGAL_Head_features/study/analytic_surfaces.h>
+
+#include <CGAL/IO/OFF.h>
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace HF = CGAL_Head_features;
+namespace fs = std::filesystem;
+using HF::Mesh;
+
+namespace {
+
+std::string read_text(const fs::path& path)
+{
+  std::ifstream is(path);
+  std::stringstream buffer;
+  buffer << is.rdbuf();
+  return buffer.str();
+}
+
+struct Head_run {
+  Mesh mesh;
+  HF::Read_report read;
+  HF::Head_pipeline_result result;
+  HF::Landmark_set in_file;  // landmark vertices as file indices
+};
+
+Head_run run_on(const fs::path& path)
+{
+  Head_run run;
+  run.read = HF::read_triangle_mesh(path, run.mesh);
+  run.result = HF::run_head_pipeline(run.mesh);
+  run.in_file = run.result.landmarks;
+  for(auto& l : run.in_file.landmarks) l.vertex = HF::file_vertex_of(run.read, l.vertex);
+  return run;
+}
+
+HF::Landmark_set ground_truth(const std::string& stem)
+{
+  return HF::landmarks_from_json(HF::parse_json(read_text(fs::path(HF_SHARED_DATA_DIR) / (stem + ".landmarks.json"))));
+}
+
+HF::Landmark_score score_and_print(const std::string& title, const HF::Landmark_set& gt, const HF::Landmark_set& predicted)
+{
+  const HF::Landmark_score score = HF::score_landmarks(gt, predicted);
+  std::cout << "== " << title << " (IOD " << score.iod << ")\n";
+  for(const auto& e : score.errors)
+    if(!e.missing) std::printf("   %-24s %7.2f %% IOD\n", e.name.c_str(), 100 * e.nme);
+  std::printf("   predicted %zu/%zu, median %.2f %% IOD, <5 %% IOD %.0f %%, <10 %% IOD %.0f %%\n", score.n_predicted, score.n_gt,
+              100 * score.median_nme, 100 * score.share_below_5_percent, 100 * score.share_below_10_percent);
+  return score;
+}
+
+double nme_of(const HF::Landmark_score& score, const std::string& name)
+{
+  const HF::Landmark_error* e = score.find(name);
+  return e && !e->missing ? e->nme : std::numeric_limits<double>::infinity();
+}
+
+bool has_missing(const HF::Landmark_set& set, const std::string& name)
+{
+  for(const auto& m : set.missing)
+    if(m.name == name && !m.reason.empty()) return true;
+  return false;
+}
+
+int run_cli(const std::string& arguments, std::string& err_text)
+{
+  const fs::path err = fs::temp_directory_path() / "hf_head_pipeline_cli.err";
+  const std::string command = std::string(HF_CLI_PATH) + " " + arguments + " > /dev/null 2> " + err.string() + " < /dev/null";
+  const int status = std::system(command.c_str());
+  err_text = read_text(err);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+const std::string mannequin_path = std::string(HF_SAMPLES_DIR) + "/mannequin-devil.off";
+
+} // namespace
+
+TEST(LandmarkFiles, JsonRoundTripAndStrictReader)
+{
+  HF::Landmark_set set;
+  set.landmarks.push_back({"nose_tip", Eigen::Vector3d(1.5, -2, 3e-7), 42, "nose"});
+  set.missing.push_back({"left_ear_top", "no \"left\" ear"});
+  std::ostringstream os;
+  HF::write_landmarks_json(os, set, {"\"units\": \"mm\""});
+  const HF::Json_value document = HF::parse_json(os.str());
+  const HF::Landmark_set back = HF::landmarks_from_json(document);
+  ASSERT_EQ(back.landmarks.size(), 1u);
+  EXPECT_EQ(back.landmarks[0].name, "nose_tip");
+  EXPECT_EQ(back.landmarks[0].vertex, 42);
+  EXPECT_EQ(back.landmarks[0].area, "nose");
+  EXPECT_DOUBLE_EQ(back.landmarks[0].position.x(), 1.5);
+  EXPECT_DOUBLE_EQ(back.landmarks[0].position.z(), 3e-7);
+  ASSERT_EQ(back.missing.size(), 1u);
+  EXPECT_EQ(back.missing[0].reason, "no \"left\" ear");
+  EXPECT_EQ(document.member("units")->string, "mm");
+  EXPECT_THROW(HF::parse_json("{\"a\": [1, 2,]}"), HF::Invalid_input);
+  EXPECT_THROW(HF::parse_json("{\"a\": 1} x"), HF::Invalid_input);
+  EXPECT_THROW(HF::parse_json("{\"a\": 01}"), HF::Invalid_input);
+  std::ostringstream csv, pp;
+  HF::write_landmarks_csv(csv, set);
+  EXPECT_EQ(csv.str(), "name,x,y,z,vertex\nnose_tip,1.5,-2,3e-07,42\n");
+  HF::write_landmarks_pp(pp, set, "head.off");
+  EXPECT_NE(pp.str().find("<point x=\"1.5\" y=\"-2\" z=\"3e-07\" active=\"1\" name=\"nose_tip\"/>"), std::string::npos);
+}
+
+TEST(LandmarkScoring, MatchesTheDefinitions)
+{
+  HF::Landmark_set gt, predicted;
+  gt.landmarks = {{"right_eye_outer", {-1, 0, 0}, -1, ""}, {"left_eye_outer", {1, 0, 0}, -1, ""},
+                  {"nose_tip", {0, 1, 0}, -1, ""}, {"chin", {0, 0, -2}, -1, ""}};
+  predicted.landmarks = {{"Right-Eye Outer", {-1, 0, 0.06}, -1, ""}, {"left_eye_outer", {1, 0.3, 0}, -1, ""},
+                         {"nose_tip", {0, 1, 0.1}, -1, ""}, {"nose_tip", {5, 5, 5}, -1, ""}};
+  const HF::Landmark_score s = HF::score_landmarks(gt, predicted);
+  EXPECT_DOUBLE_EQ(s.iod, 2);
+  EXPECT_EQ(s.n_predicted, 3u);
+  EXPECT_EQ(s.n_missing, 1u);
+  EXPECT_NEAR(nme_of(s, "right_eye_outer"), 0.03, 1e-12);
+  EXPECT_NEAR(nme_of(s, "nose_tip"), 0.05, 1e-12);  // the first of duplicate predictions counts
+  EXPECT_NEAR(s.median_nme, 0.05, 1e-12);
+  EXPECT_NEAR(s.median_nme_all, 0.10, 1e-12);       // (0.05 + 0.15) / 2 with chin = infinity last
+  EXPECT_DOUBLE_EQ(s.share_below_5_percent, 0.25);  // 0.05 is not below 5 %
+  EXPECT_DOUBLE_EQ(s.share_below_10_percent, 0.5);
+  EXPECT_NEAR(s.mean_nme_penalised, (0.03 + 0.15 + 0.05 + 1.0) / 4, 1e-12);
+}
+
+// mannequin-devil: a clean sculpted head close to the seed's identikit models; every landmark of
+// the rules is found. The bounds are the measured errors with about 1.5x margin (the mesh and the
+// pipeline are deterministic; the margin absorbs small changes upstream, e.g. in the curvature).
+TEST(HeadPipeline, MannequinLandmarks)
+{
+  if(!fs::exists(mannequin_path)) GTEST_SKIP() << mannequin_path << " is missing (run ./setup.sh samples)";
+  const Head_run run = run_on(mannequin_path);
+  ASSERT_TRUE(run.result.frame.found) << run.result.frame.reason;
+  for(int a = 1; a < HF::number_of_head_areas; ++a) EXPECT_GT(run.result.separation.vertex_count[a], 100u) << HF::head_area_name(a);
+  const fs::path gt_path = fs::path(HF_SHARED_DATA_DIR) / "mannequin-devil.landmarks.json";
+  if(!fs::exists(gt_path)) GTEST_SKIP() << gt_path << " is missing (/work/shared/data)";
+  const HF::Landmark_score s = score_and_print("mannequin-devil", ground_truth("mannequin-devil"), run.in_file);
+  EXPECT_LT(nme_of(s, "nose_tip"), 0.05);
+  EXPECT_LT(nme_of(s, "nose_root"), 0.05);
+  EXPECT_LT(nme_of(s, "chin"), 0.10);
+  for(const char* name : {"right_eye_outer", "left_eye_outer", "right_eye_inner", "left_eye_inner"})
+    EXPECT_LT(nme_of(s, name), 0.12) << name;
+  for(const char* name : {"right_ear_top", "right_ear_bottom", "left_ear_top", "left_ear_bottom"})
+    EXPECT_LT(nme_of(s, name), 0.15) << name;
+  for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(nme_of(s, name), 0.25) << name;
+  EXPECT_EQ(s.n_predicted, 13u);
+  EXPECT_TRUE(run.in_file.missing.empty());
+}
+
+// WaltHead: a detailed scan with hair; the seed's areas merge into one component, so there are
+// no ear areas, and the eye and mouth corners land 0.2-0.9 IOD off. The midline points are reliable.
+TEST(HeadPipeline, WaltHeadMidlineLandmarks)
+{
+  const fs::path path = fs::path(HF_SHARED_DATA_DIR) / "WaltHead.obj";
+  if(!fs::exists(path)) GTEST_SKIP() << path << " is missing (/work/shared/data)";
+  const Head_run run = run_on(path);
+  ASSERT_TRUE(run.result.frame.found) << run.result.frame.reason;
+  const HF::Landmark_score s = score_and_print("WaltHead", ground_truth("WaltHead"), run.in_file);
+  EXPECT_LT(nme_of(s, "nose_tip"), 0.05);
+  EXPECT_LT(nme_of(s, "nose_root"), 0.15);
+  EXPECT_LT(nme_of(s, "chin"), 0.05);
+  EXPECT_TRUE(has_missing(run.in_file, "right_ear_top"));
+}
+
+// the SFM reference face: a face only, 845 vertices; the nose tip and the chin hold, the ears must
+// be reported missing rather than invented.
+TEST(HeadPipeline, FaceOnlyScanReportsEarsMissing)
+{
+  const fs::path path = fs::path(HF_SHARED_DATA_DIR) / "sfm_reference.obj";
+  if(!fs::exists(path)) GTEST_SKIP() << path << " is missing (/work/shared/data)";
+  const Head_run run = run_on(path);
+  ASSERT_TRUE(run.result.frame.found) << run.result.frame.reason;
+  const HF::Landmark_score s = score_and_print("sfm_reference", ground_truth("sfm_reference"), run.in_file);
+  EXPECT_LT(nme_of(s, "nose_tip"), 0.05);
+  for(const char* name : {"right_ear_top", "right_ear_bottom", "left_ear_top", "left_ear_bottom"}) {
+    EXPECT_TRUE(has_missing(run.in_file, name)) << name;
+    EXPECT_EQ(run.in_file.find(name), nullptr) << name;
+  }
+}
+
+// the pipeline is built from rotation- and scale-equivariant steps (frame by symmetry, lengths in
+// head sizes, k from the vertex count), so a rotated, scaled copy gives the same vertices.
+TEST(HeadPipeline, RotatedAndScaledCopyGivesTheSameVertices)
+{
+  if(!fs::exists(mannequin_path)) GTEST_SKIP() << mannequin_path << " is missing";
+  const Head_run run = run_on(mannequin_path);
+  ASSERT_TRUE(run.result.frame.found);
+  Mesh moved = run.mesh;
+  const Eigen::Matrix3d rotation =
+      (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()) * Eigen::AngleAxisd(2.1, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  for(auto v : moved.vertices()) {
+    const Eigen::Vector3d p = 1000 * (rotation * HF::internal::to_eigen(moved.point(v))) + Eigen::Vector3d(5, -7, 11);
+    moved.point(v) = HF::Kernel::Point_3(p.x(), p.y(), p.z());
+  }
+  const HF::Head_pipeline_result again = HF::run_head_pipeline(moved);
+  ASSERT_TRUE(again.frame.found) << again.frame.reason;
+  EXPECT_EQ(again.landmarks.landmarks.size(), run.result.landmarks.landmarks.size());
+  for(const auto& l : run.result.landmarks.landmarks) {
+    const HF::Landmark* m = again.landmarks.find(l.name);
+    ASSERT_NE(m, nullptr) << l.name;
+    EXPECT_EQ(m->vertex, l.vertex) << l.name;
+  }
+}
+
+TEST(HeadCli, AutoWritesAllOutputsAndSphereIsNoHead)
+{
+  std::string err;
+  const fs::path dir = fs::temp_directory_path() / "hf_head_pipeline_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  Mesh sphere;
+  HF::study::make_icosphere(1.0, 3, sphere);
+  {
+    std::ofstream os(dir / "sphere.off");
+    ASSERT_TRUE(CGAL::IO::write_OFF(os, sphere));
+  }
+  EXPECT_EQ(run_cli("auto " + (dir / "sphere.off").string() + " -o " + (dir / "sphere_out").string() + " --quiet", err), 3);
+  EXPECT_NE(err.find("no head found"), std::string::npos) << err;
+
+  if(!fs::exists(mannequin_path)) GTEST_SKIP() << mannequin_path << " is missing";
+  const fs::path out = dir / "mannequin";
+  ASSERT_EQ(run_cli("auto " + mannequin_path + " -o " + out.string() + " --quiet", err), 0) << err;
+  for(const char* file : {"regions.ply", "regions.png", "report.json", "landmarks.json", "landmarks.pp", "landmarks.csv", "landmarks.png"})
+    EXPECT_TRUE(fs::exists(out / file) && fs::file_size(out / file) > 0) << file;
+  const HF::Json_value report = HF::parse_json(read_text(out / "report.json"));
+  ASSERT_NE(report.member("timings_seconds"), nullptr);
+  EXPECT_GE(report.member("timings_seconds")->object.size(), 6u);
+  EXPECT_TRUE(report.member("frame")->member("found")->boolean);
+  EXPECT_EQ(report.member("important_areas")->member("k")->number, 5);
+  const HF::Landmark_set written = HF::landmarks_from_json(HF::parse_json(read_text(out / "landmarks.json")));
+  EXPECT_EQ(written.landmarks.size(), 13u);
+  EXPECT_EQ(run_cli("auto " + mannequin_path + " -o " + out.string() + " --up +z", err), 1);  // --forward missing
+
+  // the C++ scorer against the reference script, on the same prediction file
+  const fs::path gt = fs::path(HF_SHARED_DATA_DIR) / "mannequin-devil.landmarks.json";
+  const fs::path script = fs::path(HF_SHARED_DATA_DIR) / "../tools/score_landmarks.py";
+  if(!fs::exists(gt) || !fs::exists(script) || std::system("python3 -c 1 > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "python3, the ground truth or score_landmarks.py is missing: scorer cross-check skipped";
+  const fs::path scored = dir / "score.json";
+  const std::string command = "python3 " + script.string() + " " + gt.string() + " " + (out / "landmarks.json").string() +
+                              " --json " + scored.string() + " > /dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  // Python's json.dump writes the median over all landmarks (missing = inf) as Infinity, which is
+  // not JSON; the strict reader takes it as null
+  std::string text = read_text(scored);
+  for(const std::string token : {"-Infinity", "Infinity", "NaN"})
+    for(std::size_t at = text.find(token); at != std::string::npos; at = text.find(token)) text.replace(at, token.size(), "null");
+  const HF::Json_value reference = HF::parse_json(text);
+  const HF::Landmark_score mine = HF::score_landmarks(ground_truth("mannequin-devil"), written);
+  const HF::Json_value& summary = *reference.member("summary");
+  EXPECT_NEAR(summary.member("iod")->number, mine.iod, 1e-9);
+  EXPECT_NEAR(summary.member("median_nme")->number, mine.median_nme, 1e-9);
+  EXPECT_NEAR(summary.member("mean_nme")->number, mine.mean_nme, 1e-9);
+  EXPECT_NEAR(summary.member("share_lt_5pct_iod")->number, mine.share_below_5_percent, 1e-12);
+  EXPECT_NEAR(summary.member("share_lt_10pct_iod")->number, mine.share_below_10_percent, 1e-12);
+  EXPECT_NEAR(summary.member("mean_nme_penalised")->number, mine.mean_nme_penalised, 1e-9);
+  EXPECT_EQ(std::size_t(summary.member("n_predicted")->number), mine.n_predicted);
+}
