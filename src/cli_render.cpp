@@ -8,6 +8,7 @@
 
 #include <CGAL_Head_features/Estimator_registry.h>
 #include <CGAL_Head_features/exceptions.h>
+#include <CGAL_Head_features/head/landmarks.h>
 
 #include <CGAL/Surface_mesh/IO/PLY.h>
 
@@ -60,149 +61,6 @@ const std::vector<Flag>& render_flags()
   return flags;
 }
 
-// ---- a small strict JSON reader, enough for landmark files ----
-
-struct Json {
-  enum Kind { null, boolean, number, string, array, object } kind = null;
-  double number_value = 0;
-  bool bool_value = false;
-  std::string string_value;
-  std::vector<Json> items;
-  std::vector<std::pair<std::string, Json>> members;
-
-  const Json* member(const std::string& key) const
-  {
-    for(const auto& [name, value] : members)
-      if(name == key) return &value;
-    return nullptr;
-  }
-};
-
-class Json_parser {
-public:
-  Json_parser(const std::string& text, std::string origin) : text_(text), origin_(std::move(origin)) {}
-
-  Json parse_document()
-  {
-    Json value = parse_value(0);
-    skip_space();
-    if(pos_ != text_.size()) fail("unexpected text after the JSON value");
-    return value;
-  }
-
-private:
-  [[noreturn]] void fail(const std::string& what) const
-  {
-    const std::size_t line = 1 + std::size_t(std::count(text_.begin(), text_.begin() + std::ptrdiff_t(pos_), '\n'));
-    throw Io_error(origin_ + ": invalid JSON at line " + std::to_string(line) + ": " + what);
-  }
-
-  void skip_space()
-  {
-    while(pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
-  }
-
-  bool consume(char c)
-  {
-    skip_space();
-    if(pos_ < text_.size() && text_[pos_] == c) {
-      ++pos_;
-      return true;
-    }
-    return false;
-  }
-
-  void expect(char c)
-  {
-    if(!consume(c)) fail(std::string("expected '") + c + "'");
-  }
-
-  Json parse_value(int depth)
-  {
-    if(depth > 64) fail("nesting too deep");
-    skip_space();
-    if(pos_ >= text_.size()) fail("unexpected end of file");
-    Json value;
-    const char c = text_[pos_];
-    if(c == '{') {
-      ++pos_;
-      value.kind = Json::object;
-      if(consume('}')) return value;
-      do {
-        skip_space();
-        if(pos_ >= text_.size() || text_[pos_] != '"') fail("expected a member name");
-        std::string key = parse_string();
-        expect(':');
-        value.members.emplace_back(std::move(key), parse_value(depth + 1));
-      } while(consume(','));
-      expect('}');
-    } else if(c == '[') {
-      ++pos_;
-      value.kind = Json::array;
-      if(consume(']')) return value;
-      do value.items.push_back(parse_value(depth + 1));
-      while(consume(','));
-      expect(']');
-    } else if(c == '"') {
-      value.kind = Json::string;
-      value.string_value = parse_string();
-    } else if(text_.compare(pos_, 4, "true") == 0 || text_.compare(pos_, 5, "false") == 0) {
-      value.kind = Json::boolean;
-      value.bool_value = text_[pos_] == 't';
-      pos_ += value.bool_value ? 4 : 5;
-    } else if(text_.compare(pos_, 4, "null") == 0) {
-      pos_ += 4;
-    } else {
-      const char* begin = text_.c_str() + pos_;
-      char* end = nullptr;
-      errno = 0;
-      value.number_value = std::strtod(begin, &end);
-      if(end == begin || errno == ERANGE || !(c == '-' || std::isdigit(static_cast<unsigned char>(c))))
-        fail("expected a value");
-      value.kind = Json::number;
-      pos_ += std::size_t(end - begin);
-    }
-    return value;
-  }
-
-  std::string parse_string()
-  {
-    ++pos_;  // the opening quote
-    std::string out;
-    while(pos_ < text_.size() && text_[pos_] != '"') {
-      char c = text_[pos_++];
-      if(static_cast<unsigned char>(c) < 0x20) fail("control character in a string");
-      if(c == '\\') {
-        if(pos_ >= text_.size()) break;
-        const char e = text_[pos_++];
-        switch(e) {
-          case 'n': c = '\n'; break;
-          case 't': c = '\t'; break;
-          case 'r': c = '\r'; break;
-          case 'b': c = '\b'; break;
-          case 'f': c = '\f'; break;
-          case 'u':
-            // landmark names are ASCII; other code points are kept as '?'
-            if(pos_ + 4 > text_.size()) fail("truncated \\u escape");
-            pos_ += 4;
-            c = '?';
-            break;
-          case '"': case '\\': case '/': c = e; break;
-          default: fail(std::string("unknown escape \\") + e);
-        }
-      }
-      out += c;
-    }
-    if(pos_ >= text_.size()) fail("unterminated string");
-    ++pos_;
-    return out;
-  }
-
-  const std::string& text_;
-  std::string origin_;
-  std::size_t pos_ = 0;
-};
-
 std::string read_text_file(const fs::path& path)
 {
   std::error_code ec;
@@ -234,31 +92,36 @@ std::vector<render::Labelled_point> read_labels(const fs::path& path, const Mesh
   std::vector<std::pair<std::string, Eigen::Vector3d>> named;
   const auto first = text.find_first_not_of(" \t\r\n");
   if(first != std::string::npos && (text[first] == '{' || text[first] == '[')) {
-    const Json document = Json_parser(text, path.string()).parse_document();
-    const Json* list = document.kind == Json::array ? &document : document.member("landmarks");
-    if(!list || list->kind != Json::array) throw Io_error(path.string() + ": no \"landmarks\" array");
-    for(std::size_t i = 0; i < list->items.size(); ++i) {
-      const Json& item = list->items[i];
+    Json_value document;
+    try {
+      document = parse_json(text);
+    } catch(const Invalid_input& e) {
+      throw Io_error(path.string() + ": " + e.what());
+    }
+    const Json_value* list = document.type == Json_value::Type::array ? &document : document.member("landmarks");
+    if(!list || list->type != Json_value::Type::array) throw Io_error(path.string() + ": no \"landmarks\" array");
+    for(std::size_t i = 0; i < list->array.size(); ++i) {
+      const Json_value& item = list->array[i];
       const std::string where = path.string() + ": landmark " + std::to_string(i);
-      if(item.kind != Json::object) throw Io_error(where + " is not an object");
-      const Json* name = item.member("name");
-      const Json* position = item.member("position");
-      const Json* vertex = item.member("vertex");
+      if(item.type != Json_value::Type::object) throw Io_error(where + " is not an object");
+      const Json_value* name = item.member("name");
+      const Json_value* position = item.member("position");
+      const Json_value* vertex = item.member("vertex");
       Eigen::Vector3d p;
-      if(position && position->kind == Json::array && position->items.size() == 3 &&
-         std::all_of(position->items.begin(), position->items.end(), [](const Json& c) { return c.kind == Json::number; })) {
-        p = {position->items[0].number_value, position->items[1].number_value, position->items[2].number_value};
-      } else if(position && position->kind == Json::null) {
+      if(position && position->type == Json_value::Type::array && position->array.size() == 3 &&
+         std::all_of(position->array.begin(), position->array.end(), [](const Json_value& c) { return c.type == Json_value::Type::number; })) {
+        p = {position->array[0].number, position->array[1].number, position->array[2].number};
+      } else if(position && position->type == Json_value::Type::null) {
         continue;  // a landmark that was not found
-      } else if(vertex && vertex->kind == Json::number) {
-        const double index = vertex->number_value;
+      } else if(vertex && vertex->type == Json_value::Type::number) {
+        const double index = vertex->number;
         if(!(index >= 0 && index < double(mesh.num_vertices())) || index != std::floor(index))
           throw Io_error(where + ": vertex " + render::format_number(index, 10) + " is not a vertex of the mesh");
         p = vertex_position(mesh, std::size_t(index));
       } else {
         throw Io_error(where + " has neither a \"position\" [x, y, z] nor a \"vertex\" index");
       }
-      named.emplace_back(name && name->kind == Json::string ? name->string_value : std::string(), p);
+      named.emplace_back(name && name->type == Json_value::Type::string ? name->string : std::string(), p);
     }
   } else {
     std::istringstream lines(text);

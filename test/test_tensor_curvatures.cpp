@@ -492,7 +492,9 @@ TEST_P(TensorCurvatures, GivenNormalMapOrientsTheSign)
     // where they are native (ET derives them through a square root that amplifies 1e-3 to 5e-2)
     EXPECT_NEAR(inward_map[v].mean, -outward_map[v].mean, 1e-2);
     EXPECT_NEAR(inward_map[v].gauss, outward_map[v].gauss, 1e-2);
-    if(m != Method::et) EXPECT_NEAR(inward_map[v].k1, -outward_map[v].k2, 1e-2);
+    if(m != Method::et) {
+      EXPECT_NEAR(inward_map[v].k1, -outward_map[v].k2, 1e-2);
+    }
     EXPECT_LT(inward_map[v].mean, 0);
   }
 }
