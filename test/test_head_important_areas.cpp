@@ -24,6 +24,21 @@ TEST(ImportantAreas, SeedNeighbourhoodTable)
   EXPECT_EQ(HF::seed_neighbourhood_k(20001), 15u);
 }
 
+namespace {
+// reads a head, estimates its frame and runs the seed's important-area recipe on Meyer curvature
+void seed_recipe_on(const std::string& path, Mesh& mesh, HF::Head_frame_estimate& frame,
+                    HF::Important_area_report& report)
+{
+  HF::read_triangle_mesh(path, mesh);
+  frame = HF::estimate_head_frame(mesh);
+  ASSERT_TRUE(frame.found) << frame.reason;
+  auto curvatures = mesh.add_property_map<Mesh::Vertex_index, HF::Estimate>("v:hf_test_curvature").first;
+  HF::compute_meyer_curvatures(mesh, curvatures);
+  auto selected = mesh.add_property_map<Mesh::Vertex_index, std::uint8_t>("v:hf_test_selected", 0).first;
+  report = HF::detect_important_areas(mesh, curvatures, frame.frame.scale, selected);
+}
+} // namespace
+
 // The seed's recipe on the seed-like head: the prototype found five components (eyes and
 // nose, mouth, both ears, horns and brow); the ears are the two regions far out on either side.
 TEST(ImportantAreas, SeedRecipeOnMannequinSeparatesBothEars)
@@ -31,14 +46,10 @@ TEST(ImportantAreas, SeedRecipeOnMannequinSeparatesBothEars)
   const std::string path = std::string(HF_SAMPLES_DIR) + "/mannequin-devil.off";
   if(!std::filesystem::exists(path)) GTEST_SKIP() << path << " is missing (run ./setup.sh samples)";
   Mesh mesh;
-  HF::read_triangle_mesh(path, mesh);
-  const HF::Head_frame_estimate frame = HF::estimate_head_frame(mesh);
-  ASSERT_TRUE(frame.found) << frame.reason;
-
-  auto curvatures = mesh.add_property_map<Mesh::Vertex_index, HF::Estimate>("v:hf_test_curvature").first;
-  HF::compute_meyer_curvatures(mesh, curvatures);
-  auto selected = mesh.add_property_map<Mesh::Vertex_index, std::uint8_t>("v:hf_test_selected", 0).first;
-  const HF::Important_area_report report = HF::detect_important_areas(mesh, curvatures, frame.frame.scale, selected);
+  HF::Head_frame_estimate frame;
+  HF::Important_area_report report;
+  ASSERT_NO_FATAL_FAILURE(seed_recipe_on(path, mesh, frame, report));
+  auto selected = mesh.property_map<Mesh::Vertex_index, std::uint8_t>("v:hf_test_selected").first;
   EXPECT_EQ(report.k, 5u);
   EXPECT_EQ(report.k_rule, "seed_table");
   EXPECT_EQ(report.final_dilation_k, 5u);
@@ -78,13 +89,9 @@ TEST(ImportantAreas, SeedRecipeMergesTheDetailedWaltHead)
   const std::string path = std::string(HF_SHARED_DATA_DIR) + "/WaltHead.obj";
   if(!std::filesystem::exists(path)) GTEST_SKIP() << path << " is missing (/work/shared/data)";
   Mesh mesh;
-  HF::read_triangle_mesh(path, mesh);
-  const HF::Head_frame_estimate frame = HF::estimate_head_frame(mesh);
-  ASSERT_TRUE(frame.found) << frame.reason;
-  auto curvatures = mesh.add_property_map<Mesh::Vertex_index, HF::Estimate>("v:hf_test_curvature").first;
-  HF::compute_meyer_curvatures(mesh, curvatures);
-  auto selected = mesh.add_property_map<Mesh::Vertex_index, std::uint8_t>("v:hf_test_selected", 0).first;
-  const HF::Important_area_report report = HF::detect_important_areas(mesh, curvatures, frame.frame.scale, selected);
+  HF::Head_frame_estimate frame;
+  HF::Important_area_report report;
+  ASSERT_NO_FATAL_FAILURE(seed_recipe_on(path, mesh, frame, report));
   const double share = double(report.n_thresholded) / double(mesh.number_of_vertices());
   std::cout << "thresholded share " << share << ", selected " << report.n_selected << "\n";
   EXPECT_GT(share, 0.30);
