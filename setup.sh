@@ -14,7 +14,8 @@ jobs="$(nproc 2>/dev/null || echo 2)"
 
 packages=(build-essential cmake ninja-build ccache pkg-config python3
           libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev
-          libgtest-dev libgmock-dev libbenchmark-dev libpng-dev)
+          libgtest-dev libgmock-dev libbenchmark-dev libpng-dev
+          libgdal-dev libopencv-imgproc-dev)
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
 

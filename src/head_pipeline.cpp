@@ -84,11 +84,18 @@ Head_pipeline_result run_head_pipeline(const Mesh& mesh, const Head_pipeline_opt
   result.separation = separate_head_areas(work, frame, result.nose_tip_vertex, selected, areas, options.separation);
   result.area_of_vertex.resize(n);
   result.selected.resize(n);
+  result.evaluation.assign(n, std::numeric_limits<double>::quiet_NaN());
+  result.thresholded.assign(n, 0);
   for(auto v : work.vertices()) {
     result.area_of_vertex[v.idx()] = areas[v];
     result.selected[v.idx()] = selected[v];
+    const double value = quantity_value(curvatures[v], options.areas.quantity);
+    result.evaluation[v.idx()] = value;
+    result.thresholded[v.idx()] = value >= result.areas.threshold;
   }
   result.timings.emplace_back("area_separation", seconds_since(start));
+
+  // further pipeline steps: add one call per step here
 
   if(options.find_landmarks) {
     start = Clock::now();
@@ -171,6 +178,8 @@ void write_head_outputs(const std::filesystem::path& output_directory, const std
     render::save_png(out / "landmarks.png", render::render_views(mesh, colours, views, points, landmark_options));
     timings.emplace_back("write_landmarks", seconds_since(start));
   }
+
+  // further outputs: add one call per output here
 
   write_file_atomically(out / "report.json", [&](std::ostream& os) {
     os << "{\n \"input\": \"" << internal::json_escape(input_path.string()) << "\",\n \"vertices\": " << mesh.number_of_vertices()

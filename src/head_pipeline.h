@@ -34,7 +34,10 @@ struct Head_pipeline_result {
   Important_area_report areas;
   Area_separation_report separation;
   std::vector<std::int32_t> area_of_vertex;  ///< `Head_area` per mesh vertex index
+  std::vector<double> evaluation;            ///< the important-area evaluation per mesh vertex index (NaN where unknown)
+  std::vector<std::uint8_t> thresholded;     ///< evaluation >= areas.threshold, before the morphology
   std::vector<std::uint8_t> selected;        ///< the important-area selection per mesh vertex index
+  // further per-step results: add one field per step here
   Landmark_set landmarks;                    ///< vertex = mesh vertex index
   std::vector<std::pair<std::string, double>> timings;  ///< step name, seconds
 };
