@@ -3,11 +3,16 @@
 // (seed 001, Approach 1) and prints the observed convergence orders.
 //
 //   compare_estimators_example [OUTDIR] [--full]
+//   compare_estimators_example [OUTDIR] --terrain POINTS
 //
 // Without arguments it runs the quick study into ./compare_estimators_output; --full runs the
 // study of doc/estimator_comparison.md (about a minute). The same engine is behind
-// `head_features compare`.
+// `head_features compare`. With --terrain it runs the smoothing study of seed 001 (approach 2) on
+// a point cloud instead: TIN against grid of the cell means (doc/terrain.md).
 #include "estimator_study.h"
+#include "terrain_study.h"
+
+#include <CGAL_Head_features/terrain/point_cloud_io.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -23,13 +28,27 @@ int main(int argc, char** argv)
   std::string output = "compare_estimators_output";
   HF::study::Study_options options;
   options.quick = true;
+  std::string terrain;
   for(int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if(arg == "--full") options.quick = false;
+    else if(arg == "--terrain" && i + 1 < argc) terrain = argv[++i];
     else output = arg;
   }
 
   try {
+    if(!terrain.empty()) {
+      const HF::Terrain_point_cloud cloud = HF::read_point_cloud(terrain);
+      const HF::study::Smoothing_study_result result = HF::study::run_smoothing_study(cloud.points, {}, terrain);
+      const HF::study::Smoothing_study_files files = HF::study::write_smoothing_study_outputs(result, output, {terrain});
+      for(const HF::study::Smoothing_resolution& s : result.resolutions)
+        std::cout << "cell " << s.cell_size << ": " << (s.used ? "used, " + std::to_string(s.n_compared) + " cells compared"
+                                                               : "dropped, " + s.dropped_because) << "\n";
+      std::cout << result.rows.size() << " rows in " << files.csv.string() << ", tables in " << files.markdown.string()
+                << " (" << result.seconds << " s)\n";
+      for(const std::string& failure : result.failures) std::cerr << "failed: " << failure << "\n";
+      return result.failures.empty() ? EXIT_SUCCESS : EXIT_FAILURE;
+    }
     const HF::study::Study_result result = HF::study::run_estimator_study(options);
     const HF::study::Study_files files = HF::study::write_study_outputs(result, output);
 

@@ -13,6 +13,7 @@ const std::vector<Command>& commands()
     {"select", "threshold an evaluation and apply k-ring morphology", &run_select_command},
     {"auto", "find the important areas and landmarks of a head", &run_auto_command},
     {"areas", "find the important areas of a head (eyes, nose, lips, ears)", &run_areas_command},
+    {"terrain", "airborne points -> TIN -> slope, aspect, H, K grids (and tree crowns)", &run_terrain_command},
     // subcommands: add one line per subcommand here
   };
   return table;

@@ -3,8 +3,10 @@
 #include "cli_commands.h"
 #include "cli_common.h"
 #include "estimator_study.h"
+#include "terrain_study.h"
 
 #include <CGAL_Head_features/Estimator_registry.h>
+#include <CGAL_Head_features/terrain/point_cloud_io.h>
 
 #include <algorithm>
 #include <cmath>
@@ -24,6 +26,8 @@ const std::vector<Flag>& compare_flags()
     {"surfaces", true, false, "comma-separated surfaces (default: all; see the summary below)"},
     {"seed", true, false, "seed of the jittered sampling (default 2017)"},
     {"quiet", false, false, "no progress on stderr"},
+    {"terrain", true, false, "run the smoothing study (seed 001, approach 2) on this point cloud instead: TIN vs grid of "
+                             "the cell means at cell sizes 0.5-16 (doc/terrain.md)"},
   };
   return flags;
 }
@@ -43,11 +47,36 @@ std::vector<std::string> split_list(const std::string& text)
   return items;
 }
 
+/// the smoothing study of a point cloud (`--terrain IN`).
+int run_terrain_comparison(const std::string& input, const std::string& output, const std::vector<std::string>& methods,
+                           Progress& progress)
+{
+  progress.step("reading " + input);
+  const Terrain_point_cloud cloud = read_point_cloud(input);
+  study::Smoothing_study_options options;
+  options.methods = methods;
+  options.progress = [&progress](const std::string& what) { progress.step(what); };
+  const study::Smoothing_study_result result = study::run_smoothing_study(cloud.points, options, input);
+  progress.done();
+  const study::Smoothing_study_files files = study::write_smoothing_study_outputs(result, output, {input});
+  for(const std::string& failure : result.failures) std::cerr << "head_features compare: " << failure << "\n";
+  std::cout << "smoothing study of " << result.methods.size() << " estimators on " << cloud.size() << " points in "
+            << result.seconds << " s; cell sizes:";
+  for(const study::Smoothing_resolution& s : result.resolutions)
+    std::cout << " " << s.cell_size << (s.used ? "" : " (dropped: " + s.dropped_because + ")");
+  std::cout << "\nwrote " << files.csv.string() << ", " << files.markdown.string();
+  for(const auto& plot : files.plots) std::cout << ", " << plot.string();
+  std::cout << "\n";
+  if(!result.failures.empty()) throw Task_failed(std::to_string(result.failures.size()) + " estimator runs failed");
+  return exit_ok;
+}
+
 } // namespace
 
 int run_compare(const std::vector<std::string>& args)
 {
-  const std::string usage = "head_features compare [--quick] [--methods a,b] [--surfaces s,t] [--seed N] -o OUTDIR";
+  const std::string usage = "head_features compare [--quick] [--methods a,b] [--surfaces s,t] [--seed N] -o OUTDIR\n"
+                            "       head_features compare --terrain POINTS [--methods a,b] -o OUTDIR";
   std::string surfaces_help = "Compares every curvature estimator with the exact curvature of analytic surfaces ("
                               "surfaces:";
   for(const std::string& s : study::study_surface_names()) surfaces_help += " " + s;
@@ -87,6 +116,8 @@ int run_compare(const std::vector<std::string>& args)
     if(options.surfaces.empty()) throw Usage_error("--surfaces needs at least one surface");
   }
   Progress progress(arguments.has("quiet"));
+  if(const auto terrain = arguments.get("terrain"))
+    return run_terrain_comparison(*terrain, *output, options.methods, progress);
   options.progress = [&progress](const std::string& what) { progress.step(what); };
 
   const study::Study_result result = study::run_estimator_study(options);

@@ -1,0 +1,139 @@
+// Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
+// `head_features terrain`: airborne points -> TIN -> slope, aspect, H, K -> grids (-> tree crowns),
+// the pipeline of seed 001 (doc/terrain.md).
+
+#include "cli_commands.h"
+#include "cli_common.h"
+#include "terrain_pipeline.h"
+
+#include <CGAL_Head_features/exceptions.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+namespace CGAL_Head_features {
+namespace cli {
+namespace {
+
+const std::vector<Flag>& terrain_flags()
+{
+  static const std::vector<Flag> flags{
+    {"o", true, false, "output directory (created): tin.ply, <grid>.tif/.asc/.png, report.json (+ crowns.*)"},
+    {"cell", true, false, "grid cell size in data units (default: the median point spacing rounded up to 1, 2, 5 x 10^n)"},
+    {"max-edge", true, false, "trim border triangles longer than this (default 8 x the median spacing; 0 = keep the hull)"},
+    {"last-returns", false, false, "keep only the last return of each pulse (LAS)"},
+    {"classes", true, false, "keep only these classes, comma-separated (LAS class or PLY label)"},
+    {"remove-outliers", false, false, "remove z outliers (spikes and pits) against their 16 xy neighbours"},
+    {"h-method", true, false, "estimator of the mean curvature H (default so)"},
+    {"k-method", true, false, "estimator of the Gaussian curvature K (default gb2)"},
+    {"raster", true, false, "tin (linear interpolation in the TIN, default) or mean (mean of the vertices per cell)"},
+    {"crowns", false, false, "detect tree crowns on the mean-curvature grid (circular Hough transform)"},
+    {"crown-min-radius", true, false, "smallest crown radius searched (default 1)"},
+    {"crown-max-radius", true, false, "largest crown radius searched (default 8)"},
+    {"format", true, false, "las, xyz or ply (default: from the extension)"},
+    {"quiet", false, false, "no progress and no summary"},
+  };
+  return flags;
+}
+
+std::vector<std::int32_t> parse_classes(const std::string& text)
+{
+  std::vector<std::int32_t> classes;
+  std::stringstream in(text);
+  for(std::string item; std::getline(in, item, ',');) {
+    if(item.empty()) continue;
+    std::size_t used = 0;
+    long value = 0;
+    try {
+      value = std::stol(item, &used);
+    } catch(const std::exception&) {
+      used = 0;
+    }
+    if(used != item.size() || value < -1 || value > 255)
+      throw Usage_error("terrain: --classes expects integers between -1 and 255, got '" + item + "'");
+    classes.push_back(static_cast<std::int32_t>(value));
+  }
+  if(classes.empty()) throw Usage_error("terrain: --classes needs at least one class");
+  return classes;
+}
+
+double positive_number(const Arguments& args, const std::string& name, double fallback, bool zero_allowed)
+{
+  const double x = args.get_number(name, fallback);
+  if(!std::isfinite(x) || x < 0 || (x == 0 && !zero_allowed))
+    throw Usage_error("terrain: --" + name + " expects a " + (zero_allowed ? "non-negative" : "positive") + " number");
+  return x;
+}
+
+} // namespace
+
+int run_terrain_command(const std::vector<std::string>& raw)
+{
+  const std::string usage = "head_features terrain IN -o OUTDIR [--cell SIZE] [--max-edge L] [--last-returns] "
+                            "[--classes 0,1,..] [--remove-outliers] [--h-method so] [--k-method gb2] [--raster tin|mean] "
+                            "[--crowns] [--crown-min-radius R --crown-max-radius R]";
+  const Arguments args(raw, terrain_flags());
+  if(args.help_requested()) {
+    std::cout << help_text(usage,
+                           "Reads an airborne point cloud (LAS 1.0-1.4, XYZ/CSV, PLY), filters it, builds the 2.5D "
+                           "Delaunay TIN, computes per vertex slope, aspect, mean and Gaussian curvature and writes "
+                           "them as PLY properties and as grids (GeoTIFF, ESRI ASCII, PNG); with --crowns also finds "
+                           "tree crowns on the mean-curvature grid.",
+                           terrain_flags());
+    return exit_ok;
+  }
+  const std::string input = required_input(args, "terrain");
+  const auto output = args.get("o");
+  if(!output || output->empty()) throw Usage_error("terrain: missing -o OUTDIR");
+
+  Terrain_pipeline_options options;
+  options.filters.last_returns_only = args.has("last-returns");
+  options.filters.remove_z_outliers = args.has("remove-outliers");
+  if(const auto classes = args.get("classes")) options.filters.keep_classes = parse_classes(*classes);
+  options.cell_size = args.has("cell") ? positive_number(args, "cell", 0, false) : 0;
+  options.max_edge_length = args.has("max-edge") ? positive_number(args, "max-edge", 0, true) : -1;
+  options.h_method = args.get_or("h-method", "so");
+  options.k_method = args.get_or("k-method", "gb2");
+  for(const std::string& method : {options.h_method, options.k_method})
+    if(!find_estimator(method)) throw Usage_error("terrain: unknown estimator '" + method + "' (see head_features curvature --help)");
+  const std::string raster = args.get_or("raster", "tin");
+  if(raster == "mean") options.raster = Raster_method::cell_mean;
+  else if(raster != "tin") throw Usage_error("terrain: --raster must be tin or mean");
+  options.crowns = args.has("crowns");
+  options.crown_options.min_radius = positive_number(args, "crown-min-radius", options.crown_options.min_radius, false);
+  options.crown_options.max_radius = positive_number(args, "crown-max-radius", options.crown_options.max_radius, false);
+  if(options.crown_options.min_radius > options.crown_options.max_radius)
+    throw Usage_error("terrain: --crown-min-radius must not exceed --crown-max-radius");
+
+  Progress progress(args.has("quiet"));
+  options.progress = [&progress](const std::string& what) { progress.step(what); };
+  progress.step("reading " + input);
+  const auto start = std::chrono::steady_clock::now();
+  Point_cloud_read_options read_options;
+  read_options.format = args.get_or("format", "");
+  Terrain_point_cloud cloud = read_point_cloud(input, read_options);
+  const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if(cloud.size() < 3)
+    throw Invalid_input(input + ": " + std::to_string(cloud.size()) + " points; a terrain needs at least 3");
+
+  const Terrain_pipeline_result result = run_terrain_pipeline(std::move(cloud), options);
+  progress.step("writing");
+  const auto files = write_terrain_outputs(result, *output, {input}, {{"read", read_seconds}});
+  progress.done();
+  if(!args.has("quiet")) {
+    std::cout << "terrain: " << result.n_read << " points read, " << result.filter_report.n_kept << " kept, TIN of "
+              << result.tin_report.n_vertices << " vertices and " << result.tin_report.n_faces << " faces ("
+              << result.tin_report.n_trimmed_faces << " border faces trimmed at " << result.max_edge_length
+              << "), grids " << result.grids.front().columns << " x " << result.grids.front().rows << " at cell "
+              << result.cell_size;
+    if(options.crowns) std::cout << ", " << result.crowns.size() << " crowns";
+    std::cout << "\nwrote " << files.size() << " files into " << *output << " in "
+              << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
+  }
+  return exit_ok;
+}
+
+} // namespace cli
+} // namespace CGAL_Head_features
