@@ -14,6 +14,8 @@ const std::vector<Command>& commands()
     {"auto", "find the important areas and landmarks of a head", &run_auto_command},
     {"areas", "find the important areas of a head (eyes, nose, lips, ears)", &run_areas_command},
     {"terrain", "airborne points -> TIN -> slope, aspect, H, K grids (and tree crowns)", &run_terrain_command},
+    {"features", "find the features of each head area with its own recipe (seed 000 §4.5)", &run_features_command},
+    {"landmarks", "find the control points of a head from its area features", &run_landmarks_command},
     // subcommands: add one line per subcommand here
   };
   return table;

@@ -4,6 +4,7 @@
 #include "cli_commands.h"
 #include "cli_common.h"
 #include "head_pipeline.h"
+#include "head_step_pictures.h"
 
 #include <chrono>
 #include <iostream>
@@ -21,11 +22,13 @@ int head_command(const std::vector<std::string>& raw, const std::string& command
       {"forward", true, false, "the input's forward axis (out of the face)"},
       {"frame", true, false, "auto (default): estimate the head frame"},
       {"separation", true, false, "nose_region (seed method 2, default) or distances (seed method 1)"},
+      {"area-mode", true, false, "automatic (default: seed unless the head is detailed), seed (seed 000 §3.3 exactly) or detailed"},
+      {"step-pictures", false, false, "also write steps_1_curvature.png ... steps_5_landmarks.png, one per pipeline step"},
       {"quiet", false, false, "no progress and no summary"}};
   const Arguments args(raw, flags);
   if(args.help_requested()) {
     std::cout << help_text("head_features " + command + " IN -o OUTDIR [--up AXIS --forward AXIS] [--frame auto] "
-                           "[--separation nose_region|distances] [--quiet]",
+                           "[--separation nose_region|distances] [--area-mode automatic|seed|detailed] [--quiet]",
                            landmarks ? "Finds the important areas of a head (eyes, nose, lips, ears) and its control "
                                        "points; writes regions.ply/png, landmarks.json/pp/csv/png and report.json."
                                      : "Finds the important areas of a head (eyes, nose, lips, ears); writes "
@@ -54,7 +57,12 @@ int head_command(const std::vector<std::string>& raw, const std::string& command
   const std::string separation = args.get_or("separation", "nose_region");
   if(separation == "distances") options.separation.method = Area_separation_method::distances;
   else if(separation != "nose_region") throw Usage_error(command + ": --separation must be nose_region or distances");
+  const std::string area_mode = args.get_or("area-mode", "automatic");
+  if(area_mode == "seed") options.areas.mode = Area_mode::seed;
+  else if(area_mode == "detailed") options.areas.mode = Area_mode::detailed;
+  else if(area_mode != "automatic") throw Usage_error(command + ": --area-mode must be automatic, seed or detailed");
   options.find_landmarks = landmarks;
+  options.find_features = landmarks;
 
   Progress progress(args.has("quiet"));
   progress.step("reading");
@@ -70,9 +78,11 @@ int head_command(const std::vector<std::string>& raw, const std::string& command
   }
   progress.step("writing");
   write_head_outputs(*output, input, mesh, read, result, {{"read", read_seconds}}, landmarks);
+  if(args.has("step-pictures")) write_head_step_pictures(*output, mesh, result, {600, std::filesystem::path(input).stem().string()});
   progress.done();
   if(!args.has("quiet")) {
-    std::cout << command << ": frame " << result.frame.method << " (confidence " << result.frame.confidence << "), k "
+    std::cout << command << ": frame " << result.frame.method << " (confidence " << result.frame.confidence << "), areas mode "
+              << area_mode_name(result.areas.mode) << ", k "
               << result.areas.k << ", areas";
     for(int a = 1; a < number_of_head_areas; ++a) std::cout << ' ' << head_area_name(a) << ' ' << result.separation.vertex_count[a];
     if(landmarks)

@@ -23,6 +23,8 @@ const std::vector<Flag>& terrain_flags()
     {"o", true, false, "output directory (created): tin.ply, <grid>.tif/.asc/.png, report.json (+ crowns.*)"},
     {"cell", true, false, "grid cell size in data units (default: the median point spacing rounded up to 1, 2, 5 x 10^n)"},
     {"max-edge", true, false, "trim border triangles longer than this (default 8 x the median spacing; 0 = keep the hull)"},
+    {"average-at", true, false, "triangulate the per-cell mean points when the cloud has at least this many points "
+                                "per cell (default 3; 0 = always the raw points)"},
     {"last-returns", false, false, "keep only the last return of each pulse (LAS)"},
     {"classes", true, false, "keep only these classes, comma-separated (LAS class or PLY label)"},
     {"remove-outliers", false, false, "remove z outliers (spikes and pits) against their 16 xy neighbours"},
@@ -71,7 +73,7 @@ double positive_number(const Arguments& args, const std::string& name, double fa
 
 int run_terrain_command(const std::vector<std::string>& raw)
 {
-  const std::string usage = "head_features terrain IN -o OUTDIR [--cell SIZE] [--max-edge L] [--last-returns] "
+  const std::string usage = "head_features terrain IN -o OUTDIR [--cell SIZE] [--max-edge L] [--average-at N] [--last-returns] "
                             "[--classes 0,1,..] [--remove-outliers] [--h-method so] [--k-method gb2] [--raster tin|mean] "
                             "[--crowns] [--crown-min-radius R --crown-max-radius R]";
   const Arguments args(raw, terrain_flags());
@@ -94,6 +96,7 @@ int run_terrain_command(const std::vector<std::string>& raw)
   if(const auto classes = args.get("classes")) options.filters.keep_classes = parse_classes(*classes);
   options.cell_size = args.has("cell") ? positive_number(args, "cell", 0, false) : 0;
   options.max_edge_length = args.has("max-edge") ? positive_number(args, "max-edge", 0, true) : -1;
+  if(args.has("average-at")) options.average_at_points_per_cell = positive_number(args, "average-at", 0, true);
   options.h_method = args.get_or("h-method", "so");
   options.k_method = args.get_or("k-method", "gb2");
   for(const std::string& method : {options.h_method, options.k_method})
@@ -126,7 +129,8 @@ int run_terrain_command(const std::vector<std::string>& raw)
     std::cout << "terrain: " << result.n_read << " points read, " << result.filter_report.n_kept << " kept, TIN of "
               << result.tin_report.n_vertices << " vertices and " << result.tin_report.n_faces << " faces ("
               << result.tin_report.n_trimmed_faces << " border faces trimmed at " << result.max_edge_length
-              << "), grids " << result.grids.front().columns << " x " << result.grids.front().rows << " at cell "
+              << ")" << (result.averaged_per_cell ? " of the per-cell mean points" : "") << ", grids "
+              << result.grids.front().columns << " x " << result.grids.front().rows << " at cell "
               << result.cell_size;
     if(options.crowns) std::cout << ", " << result.crowns.size() << " crowns";
     std::cout << "\nwrote " << files.size() << " files into " << *output << " in "

@@ -3,6 +3,7 @@
 
 #include "atomic_output.h"
 #include "colour_maps.h"
+#include "head_features_step.h"
 #include "mesh_render.h"
 
 #include <CGAL_Head_features/curvature/meyer_curvatures.h>
@@ -96,15 +97,25 @@ Head_pipeline_result run_head_pipeline(const Mesh& mesh, const Head_pipeline_opt
   result.timings.emplace_back("area_separation", seconds_since(start));
 
   // further pipeline steps: add one call per step here
+  if(options.find_features) {
+    Area_feature_step_result features = run_area_feature_step(mesh, result.area_of_vertex);
+    result.features = std::move(features.feature);
+    result.feature_evaluation = std::move(features.evaluation);
+    result.timings.insert(result.timings.end(), features.timings.begin(), features.timings.end());
+  }
 
   if(options.find_landmarks) {
     start = Clock::now();
-    std::vector<double> abs_mean(n, std::numeric_limits<double>::quiet_NaN());
+    std::vector<double> abs_mean(n, std::numeric_limits<double>::quiet_NaN()), mean = abs_mean;
     for(auto v : work.vertices())
-      if(curvatures[v].is_valid()) abs_mean[v.idx()] = std::abs(curvatures[v].mean);
-    result.landmarks = find_control_points(work, frame, result.separation.profile, result.area_of_vertex, abs_mean,
+      if(curvatures[v].is_valid()) mean[v.idx()] = curvatures[v].mean, abs_mean[v.idx()] = std::abs(curvatures[v].mean);
+    result.landmarks = find_control_points(work, frame, result.separation.profile, result.area_of_vertex, abs_mean, mean,
                                            options.control_points);
     result.timings.emplace_back("control_points", seconds_since(start));
+    start = Clock::now();
+    find_secondary_control_points(work, frame, result.separation.profile, result.area_of_vertex, result.evaluation,
+                                  result.landmarks);
+    result.timings.emplace_back("secondary_control_points", seconds_since(start));
   }
   return result;
 }
@@ -180,10 +191,16 @@ void write_head_outputs(const std::filesystem::path& output_directory, const std
   }
 
   // further outputs: add one call per output here
+  if(!result.features.empty()) {
+    start = Clock::now();
+    write_feature_outputs(out, input_path, mesh, frame, result.area_of_vertex, result.features, result.feature_evaluation, nullptr);
+    timings.emplace_back("write_features", seconds_since(start));
+  }
 
   write_file_atomically(out / "report.json", [&](std::ostream& os) {
     os << "{\n \"input\": \"" << internal::json_escape(input_path.string()) << "\",\n \"vertices\": " << mesh.number_of_vertices()
-       << ",\n \"frame\": " << frame_json(result.frame) << ",\n \"important_areas\": {\"k\": " << result.areas.k
+       << ",\n \"frame\": " << frame_json(result.frame) << ",\n \"important_areas\": {\"mode\": \"" << area_mode_name(result.areas.mode)
+       << "\", \"seed_share\": " << internal::json_number(result.areas.seed_share) << ", \"k\": " << result.areas.k
        << ", \"k_rule\": \"" << result.areas.k_rule << "\", \"final_dilation_k\": " << result.areas.final_dilation_k
        << ", \"threshold\": " << internal::json_number(result.areas.threshold) << ", \"thresholded\": " << result.areas.n_thresholded
        << ", \"selected\": " << result.areas.n_selected << ", \"components\": " << result.separation.n_components << "},\n \"areas\": {";

@@ -20,10 +20,11 @@ namespace CGAL_Head_features {
 /// options of `run_head_pipeline()`.
 struct Head_pipeline_options {
   Head_frame_options frame;             ///< `frame.up` / `frame.forward` set = method "given"
-  Important_area_options areas;         ///< the seed recipe by default
+  Important_area_options areas;         ///< `Area_mode::automatic` by default: the seed recipe unless the head is detailed
   Area_separation_options separation;
   Control_point_options control_points;
   bool find_landmarks = true;
+  bool find_features = true;             ///< the per-area features of seed 000 §4.5 (head_features_step.h, seed recipes)
 };
 
 /// what `run_head_pipeline()` computed; `areas_of_vertex` and landmark vertices are mesh indices
@@ -38,6 +39,8 @@ struct Head_pipeline_result {
   std::vector<std::uint8_t> thresholded;     ///< evaluation >= areas.threshold, before the morphology
   std::vector<std::uint8_t> selected;        ///< the important-area selection per mesh vertex index
   // further per-step results: add one field per step here
+  std::vector<std::uint8_t> features;        ///< the per-area feature mask per mesh vertex index (empty without find_features)
+  std::vector<double> feature_evaluation;    ///< the evaluation each area's recipe thresholded (NaN outside the areas)
   Landmark_set landmarks;                    ///< vertex = mesh vertex index
   std::vector<std::pair<std::string, double>> timings;  ///< step name, seconds
 };

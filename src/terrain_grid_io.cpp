@@ -121,9 +121,19 @@ std::vector<double> values_with_nodata(const Terrain_grid& grid)
   return values;
 }
 
+// write_file_atomically refuses inputs itself; GDAL and save_png write through their own
+// temporary files, so these writers check before they start.
+void refuse_input_paths(const std::filesystem::path& path, const std::vector<std::filesystem::path>& inputs)
+{
+  for(const std::filesystem::path& input : inputs)
+    if(same_file_path(path, input))
+      throw Io_error(path.string() + ": refusing to overwrite the input file " + input.string());
+}
+
 } // namespace
 
-void write_esri_ascii_grid(const std::filesystem::path& path, const Terrain_grid& grid)
+void write_esri_ascii_grid(const std::filesystem::path& path, const Terrain_grid& grid,
+                           const std::vector<std::filesystem::path>& inputs)
 {
   check_grid_shape(grid, "write_esri_ascii_grid");
   write_file_atomically(
@@ -141,7 +151,7 @@ void write_esri_ascii_grid(const std::filesystem::path& path, const Terrain_grid
         out << '\n';
       }
     },
-    false);
+    false, inputs);
 }
 
 Terrain_grid read_esri_ascii_grid(const std::filesystem::path& path)
@@ -201,9 +211,11 @@ Terrain_grid read_esri_ascii_grid(const std::filesystem::path& path)
   return grid;
 }
 
-void write_geotiff(const std::filesystem::path& path, const Terrain_grid& grid, int epsg)
+void write_geotiff(const std::filesystem::path& path, const Terrain_grid& grid, int epsg,
+                   const std::vector<std::filesystem::path>& inputs)
 {
   check_grid_shape(grid, "write_geotiff");
+  refuse_input_paths(path, inputs);
   if(grid.columns > std::size_t(std::numeric_limits<int>::max()) || grid.rows > std::size_t(std::numeric_limits<int>::max()))
     throw Invalid_input("write_geotiff: the grid is too large for GDAL (" + std::to_string(grid.columns) + " x " +
                         std::to_string(grid.rows) + ")");
@@ -296,10 +308,11 @@ Terrain_grid read_geotiff(const std::filesystem::path& path)
 }
 
 void write_grid_png(const std::filesystem::path& path, const Terrain_grid& grid, const std::string& title,
-                    bool diverging)
+                    bool diverging, const std::vector<std::filesystem::path>& inputs)
 {
   using namespace render;
   check_grid_shape(grid, "write_grid_png");
+  refuse_input_paths(path, inputs);
   const Colour_map map = diverging ? Colour_map::diverging : Colour_map::sequential;
   const Value_range range = robust_range(grid.values, 2, 98, diverging);
 

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace CGAL_Head_features {
 
@@ -19,9 +20,10 @@ constexpr double grid_nodata_value = -9999;
 /// writes `grid` as an ESRI ASCII grid atomically: the header `ncols`, `nrows`, `xllcorner`,
 /// `yllcorner`, `cellsize`, `NODATA_value -9999`, then `nrows` lines from north to south, with
 /// 17 significant digits so that every double reads back exactly; NaN cells are written -9999.
-/// \throws Io_error the file cannot be written; Invalid_input a grid whose value count is not
-///         columns x rows, or with no cell
-void write_esri_ascii_grid(const std::filesystem::path& path, const Terrain_grid& grid);
+/// \throws Io_error the file cannot be written or `path` is one of `inputs`; Invalid_input a grid
+///         whose value count is not columns x rows, or with no cell
+void write_esri_ascii_grid(const std::filesystem::path& path, const Terrain_grid& grid,
+                           const std::vector<std::filesystem::path>& inputs = {});
 
 /// reads an ESRI ASCII grid: the keys `ncols`, `nrows`, `xllcorner` or `xllcenter`, `yllcorner`
 /// or `yllcenter`, `cellsize` (case-insensitive, in this order) and an optional `NODATA_value`,
@@ -36,9 +38,11 @@ Terrain_grid read_esri_ascii_grid(const std::filesystem::path& path);
 /// -9999); `epsg` > 0 also sets that coordinate reference system (e.g. 32633 for UTM 33N).
 /// GDAL writes to a temporary file beside `path`, renamed over it once closed, so `path` is
 /// either the complete new file or untouched.
-/// \throws Io_error GDAL cannot create or write the file, an unknown EPSG code, the rename fails;
-///         Invalid_input a grid whose value count is not columns x rows, or with no cell
-void write_geotiff(const std::filesystem::path& path, const Terrain_grid& grid, int epsg = 0);
+/// \throws Io_error `path` is one of `inputs` (nothing is written), GDAL cannot create or write the
+///         file, an unknown EPSG code, the rename fails; Invalid_input a grid whose value count is
+///         not columns x rows, or with no cell
+void write_geotiff(const std::filesystem::path& path, const Terrain_grid& grid, int epsg = 0,
+                   const std::vector<std::filesystem::path>& inputs = {});
 
 /// reads band 1 of a north-up raster GDAL can open (GeoTIFF and others) into a grid: corner and
 /// cell size from the geotransform, the band's no-data value as NaN. The grid's name is the file
@@ -51,10 +55,10 @@ Terrain_grid read_geotiff(const std::filesystem::path& path);
 /// 98th percentile of the finite values, so a few spikes do not wash out the picture, and the bar
 /// says so; `diverging` uses the blue-white-red map symmetric around 0 (curvature), otherwise the
 /// sequential map (heights, slope). NaN cells are grey. Written atomically.
-/// \throws Io_error the file cannot be written; Invalid_input a grid whose value count is not
-///         columns x rows, or with no cell
+/// \throws Io_error the file cannot be written or `path` is one of `inputs`; Invalid_input a grid
+///         whose value count is not columns x rows, or with no cell
 void write_grid_png(const std::filesystem::path& path, const Terrain_grid& grid, const std::string& title,
-                    bool diverging);
+                    bool diverging, const std::vector<std::filesystem::path>& inputs = {});
 
 } // namespace CGAL_Head_features
 

@@ -3,8 +3,7 @@
 
 #include <CGAL_Head_features/exceptions.h>
 #include <CGAL_Head_features/io/scalar_export.h>
-// morphometry.h calls Vector3d::cross, which Eigen defines in <Eigen/Geometry>, not <Eigen/Core>
-#include <Eigen/Geometry>
+#include <CGAL_Head_features/property_names.h>
 #include <CGAL_Head_features/terrain/morphometry.h>
 
 #include "atomic_output.h"
@@ -26,12 +25,6 @@ namespace {
 constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
 constexpr double pi = 3.14159265358979323846;
 using Clock = std::chrono::steady_clock;
-
-// Vertex property names of tin.ply; CGAL's PLY writer drops the "v:" prefix.
-constexpr const char* slope_property = "v:slope";
-constexpr const char* aspect_property = "v:aspect";
-constexpr const char* mean_property = "v:mean_curvature";
-constexpr const char* gauss_property = "v:gaussian_curvature";
 
 std::string json_number(double x)
 {
@@ -157,12 +150,6 @@ std::string label_name(std::int32_t label, const std::string& source_format)
   return "class " + std::to_string(label);
 }
 
-void check_output_is_not_input(const std::filesystem::path& path, const std::vector<std::filesystem::path>& inputs)
-{
-  for(const auto& input : inputs)
-    if(same_file_path(path, input)) throw Io_error(path.string() + ": refusing to overwrite an input file");
-}
-
 } // namespace
 
 const Terrain_grid& Terrain_pipeline_result::grid(const std::string& name) const
@@ -275,13 +262,31 @@ Terrain_pipeline_result run_terrain_pipeline(Terrain_point_cloud cloud, const Te
   result.median_spacing = median_nearest_neighbour_spacing(cloud.points);
   if(!(result.median_spacing > 0))
     throw Invalid_input("terrain: all " + std::to_string(cloud.size()) + " points share one xy position");
-  result.max_edge_length = options.max_edge_length >= 0 ? options.max_edge_length : 8 * result.median_spacing;
   result.cell_size = options.cell_size > 0 ? options.cell_size : round_up_to_1_2_5(result.median_spacing);
+  if(!(options.average_at_points_per_cell >= 0))
+    throw Invalid_input("terrain: the points per cell at which to average must be >= 0");
+  const double points_per_cell = std::pow(result.cell_size / result.median_spacing, 2);
+  result.averaged_per_cell = options.average_at_points_per_cell > 0 && points_per_cell >= options.average_at_points_per_cell;
+  std::vector<Eigen::Vector3d> cell_means;
+  if(result.averaged_per_cell) {
+    timer.start("average", "averaging the points per cell of " + json_number(result.cell_size));
+    Eigen::Vector3d lo = cloud.points.front(), hi = lo;
+    for(const Eigen::Vector3d& p : cloud.points) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    cell_means = average_points_per_cell(cloud.points, grid_covering(lo.x(), lo.y(), hi.x(), hi.y(), result.cell_size)).points;
+  }
+  const std::vector<Eigen::Vector3d>& tin_points = result.averaged_per_cell ? cell_means : cloud.points;
+  result.n_tin_points = tin_points.size();
+  // the cell means are about one cell apart: trimming at 8 raw spacings would cut into their TIN
+  const double tin_spacing = result.averaged_per_cell ? std::max(result.cell_size, result.median_spacing) : result.median_spacing;
+  result.max_edge_length = options.max_edge_length >= 0 ? options.max_edge_length : 8 * tin_spacing;
 
-  timer.start("tin", "triangulating " + std::to_string(cloud.size()) + " points");
+  timer.start("tin", "triangulating " + std::to_string(tin_points.size()) + " points");
   Tin_options tin_options;
   tin_options.max_edge_length = result.max_edge_length;
-  result.tin_report = build_terrain_tin(cloud.points, result.tin, tin_options, &result.point_of_vertex);
+  result.tin_report = build_terrain_tin(tin_points, result.tin, tin_options, &result.point_of_vertex);
 
   timer.start("slope_aspect", "slope and aspect");
   Vertex_slope_aspect slope_aspect = vertex_slope_aspect_values(result.tin);
@@ -304,10 +309,10 @@ Terrain_pipeline_result run_terrain_pipeline(Terrain_point_cloud cloud, const Te
 
   timer.start("rasterize", "rasterising at cell size " + json_number(result.cell_size));
   // the grid covers the trimmed TIN, not the points the trimming left outside
-  Eigen::Vector3d lo = cloud.points[result.point_of_vertex.front()], hi = lo;
+  Eigen::Vector3d lo = tin_points[result.point_of_vertex.front()], hi = lo;
   for(std::size_t i : result.point_of_vertex) {
-    lo = lo.cwiseMin(cloud.points[i]);
-    hi = hi.cwiseMax(cloud.points[i]);
+    lo = lo.cwiseMin(tin_points[i]);
+    hi = hi.cwiseMax(tin_points[i]);
   }
   const Terrain_grid layout = grid_covering(lo.x(), lo.y(), hi.x(), hi.y(), result.cell_size);
   std::vector<double> heights(num_vertices(result.tin));
@@ -348,10 +353,10 @@ std::vector<std::filesystem::path> write_terrain_outputs(const Terrain_pipeline_
       auto map = tin.add_property_map<Mesh::Vertex_index, double>(name, nan_value).first;
       for(Mesh::Vertex_index v : vertices(tin)) map[v] = values[v.idx()];
     };
-    store(slope_property, result.slope);
-    store(aspect_property, result.aspect);
-    store(mean_property, result.mean_curvature);
-    store(gauss_property, result.gaussian_curvature);
+    store(property_names::slope, result.slope);
+    store(property_names::aspect, result.aspect);
+    store(property_names::mean_curvature, result.mean_curvature);
+    store(property_names::gaussian_curvature, result.gaussian_curvature);
     const std::filesystem::path ply = out / "tin.ply";
     write_file_atomically(ply, [&](std::ostream& os) { write_ply(os, tin, true); }, true, inputs);
     written.push_back(ply);
@@ -366,10 +371,9 @@ std::vector<std::filesystem::path> write_terrain_outputs(const Terrain_pipeline_
     else if(grid.name == "aspect") title = "aspect, degrees clockwise from north";
     for(const char* extension : {".tif", ".asc", ".png"}) {
       const std::filesystem::path path = out / (grid.name + extension);
-      check_output_is_not_input(path, inputs);
-      if(std::string(extension) == ".tif") write_geotiff(path, grid);
-      else if(std::string(extension) == ".asc") write_esri_ascii_grid(path, grid);
-      else write_grid_png(path, grid, title + ", cell " + json_number(grid.cell_size), curvature);
+      if(std::string(extension) == ".tif") write_geotiff(path, grid, 0, inputs);
+      else if(std::string(extension) == ".asc") write_esri_ascii_grid(path, grid, inputs);
+      else write_grid_png(path, grid, title + ", cell " + json_number(grid.cell_size), curvature, inputs);
       written.push_back(path);
     }
   }
@@ -381,12 +385,11 @@ std::vector<std::filesystem::path> write_terrain_outputs(const Terrain_pipeline_
     write_crowns_csv(csv, result.crowns, inputs);
     write_crowns_geojson(geojson, result.crowns, 32, inputs);
     const std::filesystem::path on_h = out / "crowns_mean_curvature.png", on_z = out / "crowns_height.png";
-    check_output_is_not_input(on_h, inputs);
-    check_output_is_not_input(on_z, inputs);
     draw_crowns_png(on_h, result.grid("mean_curvature"), result.crowns,
-                    std::to_string(result.crowns.size()) + " crowns on the mean curvature (" + result.h_method + ")", true);
+                    std::to_string(result.crowns.size()) + " crowns on the mean curvature (" + result.h_method + ")", true,
+                    {}, inputs);
     draw_crowns_png(on_z, result.grid("height"), result.crowns,
-                    std::to_string(result.crowns.size()) + " crowns on the height", false);
+                    std::to_string(result.crowns.size()) + " crowns on the height", false, {}, inputs);
     written.insert(written.end(), {csv, geojson, on_h, on_z});
   }
   const double writing = std::chrono::duration<double>(Clock::now() - start).count();
@@ -403,6 +406,8 @@ std::vector<std::filesystem::path> write_terrain_outputs(const Terrain_pipeline_
        << ", \"n_other_class\": " << f.n_other_class << ", \"n_z_outliers_above\": " << f.n_z_outliers_above
        << ", \"n_z_outliers_below\": " << f.n_z_outliers_below << ", \"n_kept\": " << f.n_kept << "}"
        << ",\n \"median_spacing\": " << json_number(result.median_spacing)
+       << ",\n \"averaged_per_cell\": " << (result.averaged_per_cell ? "true" : "false")
+       << ",\n \"tin_points\": " << result.n_tin_points
        << ",\n \"tin\": {\"max_edge_length\": " << json_number(result.max_edge_length) << ", \"n_input\": " << t.n_input
        << ", \"n_duplicate_xy\": " << t.n_duplicate_xy << ", \"n_vertices\": " << t.n_vertices
        << ", \"n_faces\": " << t.n_faces << ", \"n_trimmed_faces\": " << t.n_trimmed_faces << "}"

@@ -37,6 +37,12 @@ struct Terrain_pipeline_options {
   /// random clouds: the nearest neighbour is much closer than the longest edge of a typical
   /// Delaunay triangle (14,078 of 28,775 faces trimmed on 14,400 random points, doc/terrain.md)
   double max_edge_length = -1;
+  /// when the filtered points average at least this many per grid cell ((cell / spacing)^2), the
+  /// TIN is built from the mean point of each cell (`average_points_per_cell`) instead of the raw
+  /// points; 0 = never. A curvature estimate's noise grows like the height noise / spacing^2, so
+  /// on dense clouds the raw TIN's H noise swamps a tree crown's H; averaging n points per cell
+  /// divides the height noise by sqrt(n) and the spacing becomes the cell (doc/terrain.md)
+  double average_at_points_per_cell = 3;
   std::string h_method = "so", k_method = "gb2";  ///< registry names for H and K
   Raster_method raster = Raster_method::tin_interpolation;
   bool crowns = false;
@@ -60,9 +66,13 @@ struct Terrain_pipeline_result {
   double median_spacing = 0;       ///< of the filtered points, nearest neighbour in xy
   double max_edge_length = 0;      ///< used for trimming (0 = none)
   double cell_size = 0;            ///< used for the grids
+  /// whether the TIN was built from the per-cell mean points (`average_at_points_per_cell`)
+  bool averaged_per_cell = false;
+  std::size_t n_tin_points = 0;    ///< points given to the TIN: filtered, or cell means
   Tin_report tin_report;
   Mesh tin;
-  std::vector<std::size_t> point_of_vertex;  ///< filtered point of each TIN vertex
+  /// point of each TIN vertex among the `n_tin_points` (the filtered points or the cell means)
+  std::vector<std::size_t> point_of_vertex;
   /// per TIN vertex (index order): degrees, degrees clockwise from north, 1/length, 1/length^2
   std::vector<double> slope, aspect, mean_curvature, gaussian_curvature;
   Estimation_report h_report, k_report;

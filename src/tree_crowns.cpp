@@ -221,9 +221,14 @@ void write_crowns_geojson(const std::filesystem::path& path, const std::vector<T
 }
 
 void draw_crowns_png(const std::filesystem::path& path, const Terrain_grid& grid, const std::vector<Tree_crown>& crowns,
-                     const std::string& title, bool diverging, const std::vector<Tree_crown>& truth)
+                     const std::string& title, bool diverging, const std::vector<Tree_crown>& truth,
+                     const std::vector<std::filesystem::path>& inputs)
 {
   check_grid(grid, "draw_crowns_png");
+  // save_png has no list of inputs: refuse before drawing
+  for(const std::filesystem::path& input : inputs)
+    if(same_file_path(path, input))
+      throw Io_error(path.string() + ": refusing to overwrite the input file " + input.string());
   const int longest = int(std::max(grid.columns, grid.rows));
   const int pixels_per_cell = std::clamp(1000 / std::max(1, longest), 1, 8);
   const int map_width = int(grid.columns) * pixels_per_cell, map_height = int(grid.rows) * pixels_per_cell;

@@ -87,9 +87,10 @@ void write_crowns_geojson(const std::filesystem::path& path, const std::vector<T
 /// draws `grid` (diverging colours around 0 when `diverging`, else sequential, over the 2-98 %
 /// range of its values; NaN grey) with the `crowns` as black circles and the optional `truth`
 /// crowns as thin white circles, a title and a colour bar, and saves it as PNG atomically.
-/// \throws Io_error on failure; Invalid_input for an empty grid
+/// \throws Io_error on failure or when `path` is one of `inputs`; Invalid_input for an empty grid
 void draw_crowns_png(const std::filesystem::path& path, const Terrain_grid& grid, const std::vector<Tree_crown>& crowns,
-                     const std::string& title, bool diverging, const std::vector<Tree_crown>& truth = {});
+                     const std::string& title, bool diverging, const std::vector<Tree_crown>& truth = {},
+                     const std::vector<std::filesystem::path>& inputs = {});
 
 } // namespace CGAL_Head_features
 

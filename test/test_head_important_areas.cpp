@@ -35,7 +35,9 @@ void seed_recipe_on(const std::string& path, Mesh& mesh, HF::Head_frame_estimate
   auto curvatures = mesh.add_property_map<Mesh::Vertex_index, HF::Estimate>("v:hf_test_curvature").first;
   HF::compute_meyer_curvatures(mesh, curvatures);
   auto selected = mesh.add_property_map<Mesh::Vertex_index, std::uint8_t>("v:hf_test_selected", 0).first;
-  report = HF::detect_important_areas(mesh, curvatures, frame.frame.scale, selected);
+  HF::Important_area_options seed_recipe;
+  seed_recipe.mode = HF::Area_mode::seed;  // the default, automatic, would switch WaltHead to the detailed mode
+  report = HF::detect_important_areas(mesh, curvatures, frame.frame.scale, selected, seed_recipe);
 }
 } // namespace
 

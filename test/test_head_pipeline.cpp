@@ -156,23 +156,36 @@ TEST(HeadPipeline, MannequinLandmarks)
     EXPECT_LT(nme_of(s, name), 0.12) << name;
   for(const char* name : {"right_ear_top", "right_ear_bottom", "left_ear_top", "left_ear_bottom"})
     EXPECT_LT(nme_of(s, name), 0.15) << name;
-  for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(nme_of(s, name), 0.25) << name;
-  EXPECT_EQ(s.n_predicted, 13u);
+  // the mouth is open but not a hole and has no concave crease: the lip line's ends in the front
+  // depth map give the corners (measured 6.5 / 5.5 % IOD)
+  for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(nme_of(s, name), 0.10) << name;
+  // the 13 primary and the secondary points cover all 26 ground-truth landmarks
+  EXPECT_EQ(s.n_predicted, 26u);
   EXPECT_TRUE(run.in_file.missing.empty());
+  // the seed's average keeps 14 % of the vertices here, inside what `automatic` accepts as seed-like
+  EXPECT_EQ(run.result.areas.mode, HF::Area_mode::seed);
 }
 
-// WaltHead: a detailed scan with hair; the seed's areas merge into one component, so there are
-// no ear areas, and the eye and mouth corners land 0.2-0.9 IOD off. The midline points are reliable.
-TEST(HeadPipeline, WaltHeadMidlineLandmarks)
+// WaltHead: a detailed scan with hair. The seed's average keeps 37 % of the vertices and merges
+// the areas, so `automatic` runs the detailed mode. Its eyes and mouth are openings of the mesh:
+// the corners are the lateral ends of those boundary loops, which is how the annotators placed
+// them (measured 0.00 % IOD; the bound is the annotators' uncertainty, 0.4-0.5 units = 2.3 % IOD,
+// with 2x margin). The nose root lies in a flat valley (measured 9.0 %). The ears merge with
+// the hair: the right one is not found and the left one is unreliable, so neither is asserted.
+TEST(HeadPipeline, WaltHeadEyeAndMouthCornersFromOpenings)
 {
   const fs::path path = fs::path(HF_SHARED_DATA_DIR) / "WaltHead.obj";
   if(!fs::exists(path)) GTEST_SKIP() << path << " is missing (/work/shared/data)";
   const Head_run run = run_on(path);
   ASSERT_TRUE(run.result.frame.found) << run.result.frame.reason;
+  EXPECT_EQ(run.result.areas.mode, HF::Area_mode::detailed);
   const HF::Landmark_score s = score_and_print("WaltHead", ground_truth("WaltHead"), run.in_file);
   EXPECT_LT(nme_of(s, "nose_tip"), 0.05);
   EXPECT_LT(nme_of(s, "nose_root"), 0.15);
   EXPECT_LT(nme_of(s, "chin"), 0.05);
+  for(const char* name : {"right_eye_outer", "right_eye_inner", "left_eye_inner", "left_eye_outer", "right_mouth_corner",
+                          "left_mouth_corner"})
+    EXPECT_LT(nme_of(s, name), 0.05) << name;
   EXPECT_TRUE(has_missing(run.in_file, "right_ear_top"));
 }
 
@@ -186,6 +199,9 @@ TEST(HeadPipeline, FaceOnlyScanReportsEarsMissing)
   ASSERT_TRUE(run.result.frame.found) << run.result.frame.reason;
   const HF::Landmark_score s = score_and_print("sfm_reference", ground_truth("sfm_reference"), run.in_file);
   EXPECT_LT(nme_of(s, "nose_tip"), 0.05);
+  // the open mouth is a boundary loop across the midline (its outer rim is far too wide to be
+  // taken for a feature); the ground-truth corners are its ends (measured 0.00 % IOD)
+  for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(nme_of(s, name), 0.05) << name;
   for(const char* name : {"right_ear_top", "right_ear_bottom", "left_ear_top", "left_ear_bottom"}) {
     EXPECT_TRUE(has_missing(run.in_file, name)) << name;
     EXPECT_EQ(run.in_file.find(name), nullptr) << name;
@@ -241,8 +257,10 @@ TEST(HeadCli, AutoWritesAllOutputsAndSphereIsNoHead)
   EXPECT_GE(report.member("timings_seconds")->object.size(), 6u);
   EXPECT_TRUE(report.member("frame")->member("found")->boolean);
   EXPECT_EQ(report.member("important_areas")->member("k")->number, 5);
+  EXPECT_EQ(report.member("important_areas")->member("mode")->string, "seed");
+  EXPECT_EQ(run_cli("areas " + mannequin_path + " -o " + (dir / "bad_mode").string() + " --area-mode best", err), 1);
   const HF::Landmark_set written = HF::landmarks_from_json(HF::parse_json(read_text(out / "landmarks.json")));
-  EXPECT_EQ(written.landmarks.size(), 13u);
+  EXPECT_EQ(written.landmarks.size(), 53u);  // 13 primary + 40 secondary points
   EXPECT_EQ(run_cli("auto " + mannequin_path + " -o " + out.string() + " --up +z", err), 1);  // --forward missing
 
   // the C++ scorer against the reference script, on the same prediction file

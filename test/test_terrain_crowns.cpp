@@ -6,13 +6,12 @@
 #include "tree_crowns.h"
 
 #include "raster_image.h"
+#include "terrain_pipeline.h"
 
-#include <CGAL_Head_features/Estimator_registry.h>
 #include <CGAL_Head_features/exceptions.h>
 #include <CGAL_Head_features/terrain/crown_matching.h>
 #include <CGAL_Head_features/terrain/rasterize.h>
 #include <CGAL_Head_features/terrain/synthetic_forest.h>
-#include <CGAL_Head_features/terrain/terrain_tin.h>
 
 #include <gtest/gtest.h>
 
@@ -43,19 +42,17 @@ HF::Terrain_grid exact_mean_curvature_grid(const HF::Synthetic_forest& forest)
   return grid;
 }
 
-// The chain of seed 001: TIN of the points, SO mean curvature per vertex, linear interpolation on the grid.
-HF::Terrain_grid so_mean_curvature_grid(const HF::Synthetic_forest& forest)
+// The chain of seed 001 as `head_features terrain --crowns` runs it: TIN of all points (no border
+// trimming, as the forest fills its extent), SO mean curvature per vertex, linear interpolation on a
+// `cell_size` grid, Hough with the default detector options.
+HF::Terrain_pipeline_result run_pipeline_with_crowns(const HF::Synthetic_forest& forest)
 {
-  HF::Mesh mesh;
-  HF::build_terrain_tin(forest.cloud.points, mesh);
-  HF::Estimate_map estimates = mesh.add_property_map<HF::Mesh::Vertex_index, HF::Estimate>("v:crown_test_estimate").first;
-  HF::run_estimator("so", mesh, estimates);
-  std::vector<double> mean(mesh.number_of_vertices(), std::numeric_limits<double>::quiet_NaN());
-  for(HF::Mesh::Vertex_index v : mesh.vertices())
-    if(estimates[v].is_valid()) mean[v.idx()] = estimates[v].mean;
-  const HF::Terrain_grid layout =
-      HF::grid_covering(0, 0, forest.options.size_x, forest.options.size_y, cell_size, "mean_curvature_so");
-  return HF::rasterize_vertex_values(mesh, mean, layout);
+  HF::Terrain_pipeline_options options;
+  options.cell_size = cell_size;
+  options.max_edge_length = 0;
+  options.h_method = "so";
+  options.crowns = true;
+  return HF::run_terrain_pipeline(forest.cloud, options);
 }
 
 std::filesystem::path scratch_directory(const std::string& name)
@@ -184,23 +181,27 @@ TEST(TreeCrownDetection, SyntheticForestThroughTinAndShapeOperator)
 {
   struct Bar {
     double density, min_precision, min_recall, max_centre_error, max_radius_error;
+    bool averaged;
   };
-  // At 2 and 5 points/m2 the bar holds: recall >= 90 %, centre error under one cell (measured on seed 2026: 2 pt/m2
-  // P 1.00 R 0.98 centre 0.29 m |dr| 0.48 m; 5 pt/m2 P 0.99 R 0.98 centre 0.27 m |dr| 0.45 m). At 15 points/m2 the
-  // spacing (0.26 m) is so small that the 3 cm height noise gives SO curvature noise of the order of a crown's H
-  // (noise ~ sigma / spacing^2), and recall drops (measured P 0.94 R 0.68 centre 0.48 m). Radii come out about 0.45 m
-  // (one cell) small: the TIN's rim triangles spread the rim's negative H half a cell into the crown.
-  const std::vector<Bar> bars = {{2, 0.9, 0.9, cell_size, 2 * cell_size},
-                                 {5, 0.9, 0.9, cell_size, 2 * cell_size},
-                                 {15, 0.85, 0.6, cell_size, 2 * cell_size}};
+  // At 2 and 5 points/m2 the bar holds on the raw TIN: recall >= 90 %, centre error under one cell (measured on
+  // seed 2026: 2 pt/m2 P 1.00 R 0.98 centre 0.29 m |dr| 0.48 m; 5 pt/m2 P 0.99 R 0.98 centre 0.27 m |dr| 0.45 m). At
+  // 15 points/m2 the raw spacing (0.21 m median) is so small that the 3 cm height noise gives SO curvature noise of the
+  // order of a crown's H (noise ~ sigma / spacing^2): the raw TIN gave P 0.94 R 0.68. With ~6 points per 0.5 m cell the
+  // pipeline triangulates the cell means instead (noise / sqrt(6), spacing one cell, ~16x less H noise): measured
+  // P 1.00 R 0.99 centre 0.22 m |dr| 0.42 m (tuned on seed 7: raw R 0.64, averaged R 0.99). Radii come out about 0.4 m
+  // small: the TIN's rim triangles spread the rim's negative H half a cell into the crown.
+  const std::vector<Bar> bars = {{2, 0.9, 0.9, cell_size, 2 * cell_size, false},
+                                 {5, 0.9, 0.9, cell_size, 2 * cell_size, false},
+                                 {15, 0.9, 0.9, cell_size, 2 * cell_size, true}};
   for(const Bar& bar : bars) {
     HF::Synthetic_forest_options options;
     options.seed = asserted_seed;
     options.density = bar.density;
     const HF::Synthetic_forest forest = HF::make_synthetic_forest(options);
-    const HF::Terrain_grid grid = so_mean_curvature_grid(forest);
-    const std::vector<HF::Tree_crown> found = HF::detect_tree_crowns(grid);
-    const HF::Crown_evaluation e = HF::evaluate_tree_crowns(found, forest.crowns, cell_size);
+    const HF::Terrain_pipeline_result result = run_pipeline_with_crowns(forest);
+    ASSERT_EQ(result.cell_size, cell_size);
+    EXPECT_EQ(result.averaged_per_cell, bar.averaged) << bar.density << " points/m2";
+    const HF::Crown_evaluation e = HF::evaluate_tree_crowns(result.crowns, forest.crowns, cell_size);
     std::printf("%4.0f points/m2 (%zu points): %zu detected, %zu true, precision %.3f recall %.3f centre error %.3f m "
                 "radius error %.3f m (bias %+.3f m)\n",
                 bar.density, forest.cloud.size(), e.n_detected, e.n_truth, e.precision, e.recall, e.mean_centre_error,

@@ -619,4 +619,26 @@ TEST(TerrainGridFiles, PngShowsNanCellsGreyWithAColourBar)
   std::filesystem::remove_all(directory);
 }
 
+TEST(TerrainGridFiles, WritersRefuseToOverwriteAnInput)
+{
+  const auto directory = scratch_directory("inputs");
+  const HF::Terrain_grid grid = sample_grid();
+  const auto input = directory / "input.dat";
+  write_text(input, "the input\n");
+  // a detour through ".." names the same file: the check compares canonical paths
+  const auto same = directory / "sub" / ".." / "input.dat";
+  std::filesystem::create_directories(directory / "sub");
+  EXPECT_THROW(HF::write_esri_ascii_grid(same, grid, {input}), HF::Io_error);
+  EXPECT_THROW(HF::write_geotiff(same, grid, 0, {input}), HF::Io_error);
+  EXPECT_THROW(HF::write_grid_png(same, grid, "refused", false, {input}), HF::Io_error);
+  EXPECT_EQ(read_text(input), "the input\n");
+  // other targets are written as usual with the same list
+  HF::write_esri_ascii_grid(directory / "g.asc", grid, {input});
+  HF::write_geotiff(directory / "g.tif", grid, 0, {input});
+  expect_same_grid(grid, HF::read_geotiff(directory / "g.tif"));
+  // nothing but the input, the two grids and the directory "sub": no temporary file is left
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(directory), std::filesystem::directory_iterator()), 4);
+  std::filesystem::remove_all(directory);
+}
+
 } // namespace

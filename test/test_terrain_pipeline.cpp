@@ -299,12 +299,24 @@ TEST(SmoothingStudy, OneRingErrorsFallAsTheCellGrowsOnASmoothSurface)
   options.cell_sizes = {1, 4};
   const HF::study::Smoothing_study_result result =
     HF::study::run_smoothing_study(random_points(3 * 64 * 64, 64, 11, height), options);
+  ASSERT_EQ(result.methods.size(), options.methods.size());
+  // every one of these five computes both H and K, so each of the 10 pairs must be compared: a
+  // method whose L1 came out NaN must fail the test, not drop out of it
+  std::size_t expected = 0, compared = 0;
   for(const std::string& method : result.methods)
     for(const char* quantity : {"mean", "gaussian"}) {
+      const HF::Estimator_info* info = HF::find_estimator(method);
+      ASSERT_NE(info, nullptr) << method;
+      if(!(info->capabilities & (std::string(quantity) == "mean" ? HF::provides_mean : HF::provides_gauss))) continue;
+      ++expected;
       double fine = std::nan(""), coarse = std::nan("");
       for(const HF::study::Smoothing_row& row : result.rows)
         if(row.method == method && row.quantity == quantity) (row.cell_size == 1 ? fine : coarse) = row.l1;
-      if(std::isnan(fine) && std::isnan(coarse)) continue;  // the method does not compute this quantity
+      EXPECT_TRUE(std::isfinite(fine) && std::isfinite(coarse)) << method << " " << quantity << ": no L1 difference";
+      if(!std::isfinite(fine) || !std::isfinite(coarse)) continue;
+      ++compared;
       EXPECT_LT(coarse, fine) << method << " " << quantity;
     }
+  EXPECT_EQ(expected, 2 * options.methods.size());
+  EXPECT_EQ(compared, expected);
 }

@@ -22,6 +22,11 @@ inline constexpr const char* selected = "v:selected";     // std::uint8_t
 inline constexpr const char* component = "v:component";   // std::int32_t, -1 when unselected
 inline constexpr const char* label = "v:label";           // std::int32_t (head area labels)
 inline constexpr const char* feature = "v:feature";       // std::uint8_t (per-area features)
+// terrain TIN (tin.ply of `head_features terrain`); doubles, NaN where unavailable
+inline constexpr const char* slope = "v:slope";                             // degrees
+inline constexpr const char* aspect = "v:aspect";                           // degrees clockwise from north
+inline constexpr const char* mean_curvature = "v:mean_curvature";           // 1/length
+inline constexpr const char* gaussian_curvature = "v:gaussian_curvature";   // 1/length^2
 
 } // namespace property_names
 } // namespace CGAL_Head_features

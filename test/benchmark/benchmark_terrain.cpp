@@ -73,6 +73,9 @@ void bm_synthetic_points_to_grids(benchmark::State& state)
   for(auto _ : state) {
     HF::Terrain_pipeline_options options;
     options.cell_size = 1;
+    // range 0: the TIN of all points (the worst case); 1: the default, which at ~7.7 points per
+    // 1 m cell triangulates the cell means
+    if(state.range(0) == 0) options.average_at_points_per_cell = 0;
     const HF::Terrain_pipeline_result result = HF::run_terrain_pipeline(cloud, options);
     n_vertices = result.tin_report.n_vertices;
     n_cells = result.grids.front().values.size();
@@ -87,7 +90,7 @@ void bm_synthetic_points_to_grids(benchmark::State& state)
 } // namespace
 
 BENCHMARK(bm_b9_whole_pipeline)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(bm_synthetic_points_to_grids)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(bm_synthetic_points_to_grids)->Unit(benchmark::kSecond)->Iterations(1)->Arg(0)->Arg(1);
 
 int main(int argc, char** argv)
 {

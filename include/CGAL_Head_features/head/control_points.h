@@ -4,13 +4,22 @@
 
 // Control points of a head (seed 000 §3.4) found by plain geometric rules in the head frame:
 // extreme points of the separated areas and of their feature vertices, and the valleys and
-// corners of the midline profile. A point without a rule that applies is reported missing.
+// corners of the midline profile. Where the mesh offers stronger evidence it is used first:
+// an opening (a boundary loop) at eye height beside the symmetry plane is an eye and one across
+// the midline below the nose is the mouth, their lateral ends being the corners; without a
+// mouth opening, the concave crease between the lips gives the corners. A point without a rule
+// that applies is reported missing.
 
 #include <CGAL_Head_features/head/area_separation.h>
 #include <CGAL_Head_features/head/landmarks.h>
 
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+
+#include <array>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <limits>
 #include <string>
 #include <vector>
@@ -25,21 +34,254 @@ struct Control_point_options {
   double feature_factor = 1.0;
   /// an area with fewer vertices than this is treated as not found.
   std::size_t min_area_vertices = 10;
+  /// use the mesh's openings (boundary loops) as eyes and mouth where they fit (see `classify_face_openings()`).
+  bool use_openings = true;
+  /// use the concave crease between the lips for the mouth corners when there is no mouth opening.
+  bool use_lip_crease = true;
+  /// without a mouth opening or lip crease, the lip line ends where its valley in the front depth map is
+  /// shallower than this share of its depth on the midline.
+  double lip_line_end_depth = 0.1;
 };
+
+/// \ingroup HF_head
+/// an opening of the mesh (a boundary loop) in canonical coordinates, and what it was taken for.
+struct Face_opening {
+  std::vector<std::size_t> vertices;      ///< vertex indices in loop order
+  Eigen::Vector3d low, high, centre;      ///< canonical bounding box and vertex centroid
+  int area = 0;                           ///< `right_eye`, `left_eye`, `lips` or `no_area`
+};
+
+namespace internal {
+
+// the boundary loops of a mesh as vertex-index lists
+template <class TriangleMesh>
+std::vector<std::vector<std::size_t>> boundary_loops(const TriangleMesh& tm)
+{
+  const auto index = get(CGAL::vertex_index, tm);
+  auto visited = get(CGAL::dynamic_halfedge_property_t<bool>(), tm);
+  for(auto h : halfedges(tm)) put(visited, h, false);
+  std::vector<std::vector<std::size_t>> loops;
+  for(auto h : halfedges(tm)) {
+    if(!CGAL::is_border(h, tm) || get(visited, h)) continue;
+    std::vector<std::size_t> loop;
+    for(auto g : CGAL::halfedges_around_face(h, tm)) {
+      put(visited, g, true);
+      loop.push_back(get(index, target(g, tm)));
+    }
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+} // namespace internal
+
+namespace internal {
+
+// the lip crease: see `find_control_points()`; empty when the profile lacks the nose base
+template <class TriangleMesh>
+std::vector<std::size_t> lip_crease(const TriangleMesh& tm, const std::vector<Eigen::Vector3d>& canonical,
+                                    const Face_profile& profile, const std::vector<double>& mean_curvature, double scale)
+{
+  if(profile.nose_base == Face_profile::no_vertex || !(profile.nose_length > 0)) return {};
+  const double L = profile.nose_length;
+  const double top = profile.base.z();
+  // the lips fill the upper half between the nose base and the gnathion (Farkas: sn-sto ~ 22 mm,
+  // sto-gn ~ 45 mm); without a chin, one nose length below the base
+  const double bottom = profile.chin != Face_profile::no_vertex ? top - 0.5 * (top - profile.chin_point.z()) : top - L;
+  const std::size_t n = canonical.size();
+  std::vector<char> in_window(n, 0);
+  double sum = 0;
+  std::size_t count = 0;
+  for(std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d& c = canonical[i];
+    if(c.z() > top || c.z() < bottom || std::abs(c.x() - profile.tip.x()) > L || c.y() < profile.tip.y() - 0.7 * scale ||
+       !std::isfinite(mean_curvature[i]))
+      continue;
+    in_window[i] = 1;
+    sum += std::abs(mean_curvature[i]);
+    ++count;
+  }
+  if(!count) return {};
+  const double threshold = sum / double(count);
+  std::vector<char> is_crease(n, 0);
+  for(std::size_t i = 0; i < n; ++i) is_crease[i] = in_window[i] && mean_curvature[i] <= -threshold;
+  // components of the crease vertices over mesh edges
+  const auto index = get(CGAL::vertex_index, tm);
+  std::vector<std::vector<std::size_t>> neighbours(n);
+  for(auto e : edges(tm)) {
+    const std::size_t a = get(index, source(e, tm)), b = get(index, target(e, tm));
+    if(is_crease[a] && is_crease[b]) neighbours[a].push_back(b), neighbours[b].push_back(a);
+  }
+  double edge_sum = 0;
+  std::size_t n_edges = 0;
+  for(auto e : edges(tm)) edge_sum += (canonical[get(index, source(e, tm))] - canonical[get(index, target(e, tm))]).norm(), ++n_edges;
+  const double band = std::max(0.02 * scale, n_edges ? edge_sum / double(n_edges) : 0.0);
+  std::vector<char> seen(n, 0);
+  std::vector<std::size_t> best;
+  double best_span = 0;
+  for(std::size_t s = 0; s < n; ++s) {
+    if(!is_crease[s] || seen[s]) continue;
+    std::vector<std::size_t> component{s};
+    seen[s] = 1;
+    for(std::size_t k = 0; k < component.size(); ++k)
+      for(std::size_t w : neighbours[component[k]])
+        if(!seen[w]) seen[w] = 1, component.push_back(w);
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    bool on_midline = false;
+    for(std::size_t i : component) {
+      lo = std::min(lo, canonical[i].x());
+      hi = std::max(hi, canonical[i].x());
+      on_midline = on_midline || std::abs(canonical[i].x() - profile.tip.x()) <= band;
+    }
+    if(on_midline && hi - lo > best_span) best_span = hi - lo, best = std::move(component);
+  }
+  return best;
+}
+
+// the lateral ends of the lip line: see `find_control_points()`; {no_vertex, no_vertex} when the
+// profile lacks the nose base or the midline shows no valley between the lips
+template <class TriangleMesh>
+std::array<std::size_t, 2> lip_line_corners(const TriangleMesh& tm, const std::vector<Eigen::Vector3d>& canonical,
+                                            const Face_profile& profile, double relative_depth)
+{
+  constexpr std::size_t none = Face_profile::no_vertex;
+  if(profile.nose_base == Face_profile::no_vertex || !(profile.nose_length > 0)) return {none, none};
+  const double L = profile.nose_length;
+  const double top = profile.base.z();
+  // the lower lip ends about 3/4 of the way from the subnasale to the gnathion (Farkas: sn-sto ~ 22 mm,
+  // sto-sl ~ 18 mm, sl-gn ~ 27 mm, so sn-sl is ~ 60 % of sn-gn); without a chin, 1.5 nose lengths
+  const double bottom = profile.chin != Face_profile::no_vertex ? top - 0.75 * (top - profile.chin_point.z()) : top - 1.5 * L;
+  const auto index = get(CGAL::vertex_index, tm);
+  double edge_sum = 0;
+  std::size_t n_edges = 0;
+  for(auto e : edges(tm)) edge_sum += (canonical[get(index, source(e, tm))] - canonical[get(index, target(e, tm))]).norm(), ++n_edges;
+  // a cell must hold vertices, and the lip line needs a dozen cells across the mouth (~ L wide)
+  const double h = std::max(n_edges ? edge_sum / double(n_edges) : 0.0, L / 20);
+  const int half_columns = int(L / h), rows = int((top - bottom) / h) + 1;
+  if(half_columns < 2 || rows < 3) return {none, none};
+  // the front depth map: the most forward canonical y per (column, row) cell
+  const double missing = -std::numeric_limits<double>::infinity();
+  std::vector<double> front(std::size_t(2 * half_columns + 1) * std::size_t(rows), missing);
+  auto cell = [&](int column, int row) -> double& { return front[std::size_t(column + half_columns) * std::size_t(rows) + std::size_t(row)]; };
+  for(const Eigen::Vector3d& c : canonical) {
+    if(c.z() > top || c.z() < bottom) continue;
+    const int column = int(std::lround((c.x() - profile.tip.x()) / h)), row = int((top - c.z()) / h);
+    if(std::abs(column) > half_columns || row < 0 || row >= rows) continue;
+    cell(column, row) = std::max(cell(column, row), c.y());
+  }
+  // the valley of a column: the row whose depth below the lower of the highest points above and below it is largest
+  auto valley = [&](int column, int from, int to) {
+    std::pair<double, int> best{-1, -1};
+    for(int row = std::max(1, from); row <= std::min(rows - 2, to); ++row) {
+      if(cell(column, row) == missing) continue;
+      double above = missing, below = missing;
+      for(int r = 0; r < row; ++r) above = std::max(above, cell(column, r));
+      for(int r = row + 1; r < rows; ++r) below = std::max(below, cell(column, r));
+      if(above == missing || below == missing) continue;
+      const double depth = std::min(above, below) - cell(column, row);
+      if(depth > best.first) best = {depth, row};
+    }
+    return best;
+  };
+  const auto [centre_depth, centre_row] = valley(0, 0, rows);
+  // a lip line is a real fold: deeper than 5 % of the nose length on the midline
+  if(centre_row < 0 || centre_depth < 0.05 * L) return {none, none};
+  std::array<std::size_t, 2> corners{none, none};
+  for(int side = 0; side < 2; ++side) {
+    const int sign = side == 0 ? 1 : -1;  // +x is the subject's right
+    int last_column = 0, row = centre_row;
+    for(int k = 1; k <= half_columns; ++k) {
+      // follow the valley to its neighbouring rows only: the lip line is continuous
+      const auto [depth, next_row] = valley(sign * k, row - 2, row + 2);
+      if(next_row < 0 || depth < relative_depth * centre_depth) break;
+      last_column = sign * k, row = next_row;
+    }
+    const Eigen::Vector3d end(profile.tip.x() + last_column * h, cell(last_column, row), top - (row + 0.5) * h);
+    double best = std::numeric_limits<double>::infinity();
+    for(std::size_t i = 0; i < canonical.size(); ++i)
+      if(const double d = (canonical[i] - end).squaredNorm(); d < best) best = d, corners[std::size_t(side)] = i;
+  }
+  return corners;
+}
+
+} // namespace internal
+
+/// \ingroup HF_head
+/// classifies the openings (boundary loops) of a face given in canonical coordinates, using the
+/// midline profile (tip, root, base; nose length L): a loop wider than 1.6 L or taller than 0.8 L
+/// is an outer border (neck cut, the rim of a face-only scan), not a feature. An eye is a loop
+/// on one side of the symmetry plane, at least 0.15 L wide, centred between 0.3 L above the tip
+/// and 0.5 L above the nose root and within 1.5 L of the midline (the palpebral fissure is
+/// ~30 mm wide and lies near the height of the sellion, the nose ~50 mm long: Farkas,
+/// "Anthropometry of the Head and Face", 1994). The mouth is a loop across the midline, at least
+/// 0.3 L wide (the mouth is ~50 mm wide), centred below the nose base and at most 1.5 L below
+/// it. The widest candidate of each kind wins. Nostrils (narrow, at the height of the tip) fit neither.
+inline std::vector<Face_opening> classify_face_openings(const std::vector<std::vector<std::size_t>>& loops,
+                                                        const std::vector<Eigen::Vector3d>& canonical,
+                                                        const Face_profile& profile)
+{
+  std::vector<Face_opening> openings;
+  for(const auto& loop : loops) {
+    Face_opening o;
+    o.vertices = loop;
+    o.low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    o.high = -o.low;
+    o.centre = Eigen::Vector3d::Zero();
+    for(std::size_t i : loop) {
+      o.low = o.low.cwiseMin(canonical[i]);
+      o.high = o.high.cwiseMax(canonical[i]);
+      o.centre += canonical[i];
+    }
+    if(!loop.empty()) o.centre /= double(loop.size());
+    openings.push_back(std::move(o));
+  }
+  if(profile.nose_root == Face_profile::no_vertex || profile.nose_base == Face_profile::no_vertex || !(profile.nose_length > 0))
+    return openings;
+  const double L = profile.nose_length;
+  std::map<int, std::pair<double, std::size_t>> widest;  // area -> (width, opening)
+  for(std::size_t k = 0; k < openings.size(); ++k) {
+    const Face_opening& o = openings[k];
+    const double width = o.high.x() - o.low.x(), height = o.high.z() - o.low.z();
+    if(o.vertices.size() < 5 || width > 1.6 * L || height > 0.8 * L) continue;
+    int area = no_area;
+    const bool one_side = o.low.x() > profile.tip.x() || o.high.x() < profile.tip.x();
+    const double lateral = std::abs(o.centre.x() - profile.tip.x());
+    if(one_side && width >= 0.15 * L && lateral <= 1.5 * L && o.centre.z() >= profile.tip.z() + 0.3 * L &&
+       o.centre.z() <= profile.root.z() + 0.5 * L)
+      area = o.centre.x() > profile.tip.x() ? right_eye : left_eye;
+    else if(!one_side && width >= 0.3 * L && o.centre.z() < profile.base.z() && o.centre.z() >= profile.base.z() - 1.5 * L)
+      area = lips;
+    if(area == no_area) continue;
+    auto it = widest.find(area);
+    if(it == widest.end() || width > it->second.first) widest[area] = {width, k};
+  }
+  for(const auto& [area, pick] : widest) openings[pick.second].area = area;
+  return openings;
+}
 
 /// \ingroup HF_head
 /// finds the control points: nose_tip, nose_root and chin from `profile`; the outer and inner
 /// corner of each eye as the feature vertices of the eye area farthest from and closest to the
 /// symmetry plane; the mouth corners as the lips' feature vertices farthest right and left; the
-/// top and bottom of each ear as the highest and lowest feature vertex of its area. `vertex` is the mesh
-/// vertex index; positions are in input coordinates.
+/// top and bottom of each ear as the highest and lowest feature vertex of its area. Eye and
+/// mouth openings (`classify_face_openings()`) take precedence: their lateral ends are the
+/// corners. Without a mouth opening and with `signed_mean_curvature` given, the mouth corners
+/// are the lateral ends of the lip crease: the concave vertices (H < 0, |H| at least the window's
+/// mean |H|) in the window between the nose base and half way down to the chin, within one nose
+/// length of the midline, forming the component that crosses the midline and spans widest.
+/// Without a crease, they are the lateral ends of the lip line: in the front depth map (most
+/// forward canonical y per cell) between the nose base and 3/4 of the way to the chin, the valley
+/// between the lips is followed from the midline outwards until its depth falls below
+/// `lip_line_end_depth` times the midline depth.
+/// `vertex` is the mesh vertex index; positions are in input coordinates.
 ///
 /// \param abs_mean_curvature |H| per vertex index (NaN where unknown)
+/// \param signed_mean_curvature H per vertex index (NaN where unknown), or empty (no crease rule)
 /// \param areas `Head_area` per vertex index
 template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame, const Face_profile& profile,
                                  const std::vector<std::int32_t>& areas, const std::vector<double>& abs_mean_curvature,
-                                 const Control_point_options& options = {},
+                                 const std::vector<double>& signed_mean_curvature, const Control_point_options& options,
                                  const NamedParameters& np = CGAL::parameters::default_values())
 {
   using Geometry = internal::Mesh_geometry<TriangleMesh, NamedParameters>;
@@ -48,12 +290,22 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
   const std::size_t n = num_vertices(tm);
   if(areas.size() != n || abs_mean_curvature.size() != n)
     throw Invalid_input("find_control_points: one area and one |H| per vertex expected");
+  if(!signed_mean_curvature.empty() && signed_mean_curvature.size() != n)
+    throw Invalid_input("find_control_points: one H per vertex (or none) expected");
   std::vector<Eigen::Vector3d> input(n), canonical(n);
   for(auto v : vertices(tm)) {
     const std::size_t i = get(index, v);
     input[i] = internal::to_eigen(get(vpm, v));
     canonical[i] = frame.to_canonical(input[i]);
   }
+
+  std::vector<Face_opening> openings;
+  if(options.use_openings) openings = classify_face_openings(internal::boundary_loops(tm), canonical, profile);
+  auto opening_of = [&](int area) -> const Face_opening* {
+    for(const auto& o : openings)
+      if(o.area == area) return &o;
+    return nullptr;
+  };
 
   Landmark_set set;
   auto add = [&](const std::string& name, std::size_t vertex, const std::string& area) {
@@ -104,6 +356,11 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
     const double sign = eye == right_eye ? 1 : -1;  // the subject's right is +x of the head frame
     const std::vector<std::size_t> members = area_members(eye);
     const std::string name = head_area_name(eye);
+    if(const Face_opening* o = opening_of(eye)) {
+      add(side + "_eye_outer", extreme(o->vertices, [&](const Eigen::Vector3d& c) { return sign * c.x(); }), name);
+      add(side + "_eye_inner", extreme(o->vertices, [&](const Eigen::Vector3d& c) { return -sign * c.x(); }), name);
+      continue;
+    }
     if(members.size() < options.min_area_vertices) {
       for(const char* what : {"_eye_outer", "_eye_inner"})
         set.missing.push_back({side + what, "the " + name + " area was not found (" + std::to_string(members.size()) + " vertices)"});
@@ -114,7 +371,20 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
     add(side + "_eye_inner", extreme(features, [&](const Eigen::Vector3d& c) { return -sign * c.x(); }), name);
   }
 
-  {
+  const std::vector<std::size_t> crease =
+      options.use_lip_crease && !signed_mean_curvature.empty() ? internal::lip_crease(tm, canonical, profile, signed_mean_curvature, frame.scale)
+                                                              : std::vector<std::size_t>{};
+  if(const Face_opening* o = opening_of(lips)) {
+    add("right_mouth_corner", extreme(o->vertices, [](const Eigen::Vector3d& c) { return c.x(); }), "lips");
+    add("left_mouth_corner", extreme(o->vertices, [](const Eigen::Vector3d& c) { return -c.x(); }), "lips");
+  } else if(!crease.empty()) {
+    add("right_mouth_corner", extreme(crease, [](const Eigen::Vector3d& c) { return c.x(); }), "lips");
+    add("left_mouth_corner", extreme(crease, [](const Eigen::Vector3d& c) { return -c.x(); }), "lips");
+  } else if(const auto ends = internal::lip_line_corners(tm, canonical, profile, options.lip_line_end_depth);
+            ends[0] != Face_profile::no_vertex) {
+    add("right_mouth_corner", ends[0], "lips");
+    add("left_mouth_corner", ends[1], "lips");
+  } else {
     const std::vector<std::size_t> members = area_members(lips);
     if(members.size() < options.min_area_vertices) {
       for(const char* side : {"right", "left"})
@@ -135,12 +405,39 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
                                                 side + " of the symmetry plane (no ear in the scan, or the ears merged with the face area)"});
       continue;
     }
-    // the feature vertices trace the helix and the lobe; the dilated area reaches beyond them
-    const std::vector<std::size_t> features = features_of(members);
+    // the feature vertices trace the helix and the lobe; the dilated area reaches beyond them. By the
+    // neoclassical canon the ear spans the nose's height, sellion to subnasale (Farkas, Hreczko, Kolar and
+    // Munro, "Vertical and horizontal proportions of the face in young adult North American Caucasians",
+    // 1985, found it longer by up to ~0.3 nose lengths), so feature vertices of the area beyond 0.3 L
+    // above the root or below the base belong to the hair or the neck the area merged with
+    std::vector<std::size_t> features = features_of(members);
+    if(profile.nose_root != Face_profile::no_vertex && profile.nose_base != Face_profile::no_vertex && profile.nose_length > 0) {
+      const double above = profile.root.z() + 0.3 * profile.nose_length, below = profile.base.z() - 0.3 * profile.nose_length;
+      std::vector<std::size_t> at_ear_height;
+      for(std::size_t i : features)
+        if(canonical[i].z() <= above && canonical[i].z() >= below) at_ear_height.push_back(i);
+      if(at_ear_height.empty()) {
+        for(const char* what : {"_ear_top", "_ear_bottom"})
+          set.missing.push_back({side + what, "the " + side + " ear area has no feature vertex between the nose root and base heights"});
+        continue;
+      }
+      features = std::move(at_ear_height);
+    }
     add(side + "_ear_top", extreme(features, [](const Eigen::Vector3d& c) { return c.z(); }), head_area_name(ear));
     add(side + "_ear_bottom", extreme(features, [](const Eigen::Vector3d& c) { return -c.z(); }), head_area_name(ear));
   }
   return set;
+}
+
+/// \ingroup HF_head
+/// finds the control points as above without the lip-crease rule (no signed H).
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame, const Face_profile& profile,
+                                 const std::vector<std::int32_t>& areas, const std::vector<double>& abs_mean_curvature,
+                                 const Control_point_options& options = {},
+                                 const NamedParameters& np = CGAL::parameters::default_values())
+{
+  return find_control_points(tm, frame, profile, areas, abs_mean_curvature, std::vector<double>{}, options, np);
 }
 
 } // namespace CGAL_Head_features

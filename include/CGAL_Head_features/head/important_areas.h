@@ -13,10 +13,13 @@
 #include <CGAL_Head_features/selection/vertex_evaluation.h>
 #include <CGAL_Head_features/selection/vertex_selection.h>
 
+#include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -31,8 +34,35 @@ enum class Area_neighbourhood {
 };
 
 /// \ingroup HF_head
-/// options of `detect_important_areas()`; the defaults are the seed's recipe.
+/// which threshold `detect_important_areas()` applies to the evaluation.
+enum class Area_mode {
+  automatic,  ///< `seed`, unless its average threshold keeps more than `seed_max_share` of the vertices: then `detailed`
+  seed,       ///< seed 000 §3.3 exactly: the vertex evaluation at or above its average
+  detailed    ///< the evaluation averaged over `detailed_smoothing_rings` rings, at or above its (1 - `detailed_share`) quantile
+};
+
+/// \ingroup HF_head
+/// returns "automatic", "seed" or "detailed".
+inline const char* area_mode_name(Area_mode mode)
+{
+  return mode == Area_mode::seed ? "seed" : mode == Area_mode::detailed ? "detailed" : "automatic";
+}
+
+/// \ingroup HF_head
+/// options of `detect_important_areas()`; with `mode = Area_mode::seed` they are the seed's recipe.
 struct Important_area_options {
+  Area_mode mode = Area_mode::automatic;
+  /// the share of vertices the seed's average threshold may keep before `automatic` calls the
+  /// head "detailed": on the seed-like sculpted head (mannequin-devil) it keeps 14 %; on a scan
+  /// with hair and wrinkles (WaltHead) 37 %, and the areas then merge into one component.
+  double seed_max_share = 0.25;
+  /// the share of vertices the detailed threshold keeps (what the seed's average keeps on the
+  /// seed-like head, 14 %, rounded up).
+  double detailed_share = 0.15;
+  /// rings of the averaging of the detailed mode: it turns single-vertex spikes of fine detail
+  /// (hair strands, wrinkles) into low values, while feature-scale curvature (eyes, ears, lips)
+  /// survives the averaging.
+  unsigned detailed_smoothing_rings = 2;
   Area_neighbourhood neighbourhood = Area_neighbourhood::automatic;
   /// an explicit k for the close/open/close steps; 0 derives it from `neighbourhood`.
   unsigned k = 0;
@@ -54,11 +84,13 @@ struct Important_area_options {
 /// \ingroup HF_head
 /// what `detect_important_areas()` did.
 struct Important_area_report {
+  Area_mode mode = Area_mode::seed;  ///< the mode that ran (never `automatic`)
+  double seed_share = 0;             ///< share of vertices at or above the average of the raw evaluation
   unsigned k = 0;                 ///< ring count of close/open/close
   unsigned final_dilation_k = 0;  ///< 0 when the dilation was off
   std::string k_rule;             ///< "explicit", "seed_table" or "radius"
   double mean_edge_length = 0;
-  double threshold = 0;           ///< the average of the evaluations
+  double threshold = 0;           ///< the threshold applied to the (seed: raw, detailed: averaged) evaluation
   std::size_t n_evaluated = 0;    ///< vertices with a finite evaluation
   std::size_t n_thresholded = 0;  ///< vertices at or above the average
   std::size_t n_selected = 0;     ///< after the morphology
@@ -87,10 +119,48 @@ double mean_edge_length(const TriangleMesh& tm, VertexPointMap vpm)
   return n ? sum / double(n) : 0;
 }
 
+namespace internal {
+
+// the average of the finite values over the k-ring of each vertex (breadth-first over edges)
+template <class TriangleMesh, class VertexScalarMap, class VertexOutputMap>
+void average_over_rings(const TriangleMesh& tm, VertexScalarMap values, unsigned rings, VertexOutputMap averaged)
+{
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  auto stamp = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
+  for(vertex_descriptor v : vertices(tm)) put(stamp, v, 0);
+  std::size_t visit = 0;
+  std::vector<vertex_descriptor> frontier, next;
+  for(vertex_descriptor v : vertices(tm)) {
+    ++visit;
+    frontier.assign(1, v);
+    put(stamp, v, visit);
+    double sum = 0;
+    std::size_t count = 0;
+    for(unsigned ring = 0;; ++ring) {
+      for(vertex_descriptor u : frontier)
+        if(const double x = get(values, u); std::isfinite(x)) sum += x, ++count;
+      if(ring == rings) break;
+      next.clear();
+      for(vertex_descriptor u : frontier) {
+        if(halfedge(u, tm) == boost::graph_traits<TriangleMesh>::null_halfedge()) continue;
+        for(auto h : CGAL::halfedges_around_target(halfedge(u, tm), tm)) {
+          const vertex_descriptor w = source(h, tm);
+          if(get(stamp, w) != visit) put(stamp, w, visit), next.push_back(w);
+        }
+      }
+      frontier.swap(next);
+    }
+    put(averaged, v, count ? sum / double(count) : std::numeric_limits<double>::quiet_NaN());
+  }
+}
+
+} // namespace internal
+
 /// \ingroup HF_head
 /// selects the important areas of a head (seed 000 §3.3): evaluates `options.quantity` from the
 /// curvature estimates (the seed uses Meyer's, `compute_meyer_curvatures()`), keeps the vertices
-/// at or above the average of the evaluations, and applies close^k, open^k, close^k and, unless
+/// at or above the average of the evaluations (`Area_mode::seed`) or, on detailed heads, the
+/// top `detailed_share` of the ring-averaged evaluation (`Area_mode::detailed`), and applies close^k, open^k, close^k and, unless
 /// turned off, dilate^k' (k' = `final_dilation_k` or k). `head_scale` is the length the radius
 /// rule is relative to (`Head_frame::scale`).
 ///
@@ -132,6 +202,22 @@ Important_area_report detect_important_areas(const TriangleMesh& tm, VertexCurva
   if(report.n_evaluated == 0) throw Invalid_input("detect_important_areas: no vertex has a valid curvature estimate");
   report.threshold = average_of_finite(tm, values);
   report.n_thresholded = select_vertices(tm, values, Threshold::average(), selection);
+  report.seed_share = double(report.n_thresholded) / double(report.n_evaluated);
+  report.mode = options.mode == Area_mode::automatic ? (report.seed_share > options.seed_max_share ? Area_mode::detailed : Area_mode::seed)
+                                                     : options.mode;
+  if(report.mode == Area_mode::detailed) {
+    if(!(options.detailed_share > 0 && options.detailed_share < 1))
+      throw Invalid_input("detect_important_areas: the detailed share must lie in (0, 1)");
+    auto smoothed = get(CGAL::dynamic_vertex_property_t<double>(), tm);
+    internal::average_over_rings(tm, values, options.detailed_smoothing_rings, smoothed);
+    std::vector<double> finite;
+    for(auto v : vertices(tm))
+      if(const double x = get(smoothed, v); std::isfinite(x)) finite.push_back(x);
+    const std::size_t rank = std::min(finite.size() - 1, std::size_t(double(finite.size()) * (1 - options.detailed_share)));
+    std::nth_element(finite.begin(), finite.begin() + std::ptrdiff_t(rank), finite.end());
+    report.threshold = finite[rank];
+    report.n_thresholded = select_vertices(tm, smoothed, Threshold::at_least(report.threshold), selection);
+  }
 
   const std::vector<Morphology_op> ops{{Morphology_kind::close, report.k},
                                        {Morphology_kind::open, report.k},

@@ -1,0 +1,630 @@
+// Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_HEAD_FEATURES_SECONDARY_CONTROL_POINTS_H
+#define CGAL_HEAD_FEATURES_SECONDARY_CONTROL_POINTS_H
+
+// The secondary control points of seed 000 §3.4: 8 lid points per eye, 12 lip points besides the
+// mouth corners, 6 nose points besides the tip and root, and 3 ear points besides the top and
+// bottom. They are placed relative to the primary points (control_points.h), so a point whose
+// primary points are missing is reported missing too. doc/landmarks.md defines every name.
+
+#include <CGAL_Head_features/exceptions.h>
+#include <CGAL_Head_features/head/area_separation.h>
+#include <CGAL_Head_features/head/head_frame.h>
+#include <CGAL_Head_features/head/landmarks.h>
+#include <CGAL_Head_features/internal/eigen_helpers.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL_Head_features {
+
+/// \ingroup HF_head
+/// options of `find_secondary_control_points()`; lengths are fractions of the distance between
+/// the two corners the points hang from (eye corners, mouth corners) unless stated otherwise.
+struct Secondary_control_point_options {
+  /// a margin vertex lies at most this far from the corner-to-corner line: an eye's opening is
+  /// about a third as high as it is wide, a mouth's opening less, so half the width keeps the
+  /// brow and the nose out.
+  double margin_search_width = 0.5;
+  /// a border loop is an eye or mouth opening when its perimeter is at most this many corner
+  /// distances (an ellipse as wide as the corners and a third as high has perimeter ~2.2).
+  double max_opening_perimeter = 4.0;
+  /// the weight of a non-feature vertex relative to the strongest feature vertices in the lid
+  /// and lip line path: cost = length / (floor + min(evaluation / mean, 3)).
+  double feature_floor = 0.1;
+  /// how far below the lip line the lower lip search reaches, and above it the upper lip search.
+  double lip_search_height = 0.8;
+  /// the ear rim points v3, v4 lie within this fraction of the ear height from the top / bottom
+  /// (seed 000 §3.4: "in the first quarter of the distance").
+  double ear_rim_fraction = 0.25;
+  /// an area with fewer vertices than this is treated as not found (as in `Control_point_options`).
+  std::size_t min_area_vertices = 10;
+};
+
+namespace internal {
+
+/// one lid or lip point: its name suffix and its fraction of the way from the first corner.
+struct Margin_point {
+  const char* suffix;
+  double t;
+};
+
+// 4 points per lid, the same fractions on both lids; outer corner -> inner corner
+inline const std::array<Margin_point, 4>& lid_points()
+{
+  static const std::array<Margin_point, 4> points{{{"outer_sixth", 1.0 / 6}, {"outer", 1.0 / 3}, {"inner", 2.0 / 3}, {"inner_sixth", 5.0 / 6}}};
+  return points;
+}
+
+// 3 points per lip line and border; right mouth corner -> left mouth corner
+inline const std::array<Margin_point, 3>& lip_points()
+{
+  static const std::array<Margin_point, 3> points{{{"right", 0.25}, {"mid", 0.5}, {"left", 0.75}}};
+  return points;
+}
+
+/// the mesh as index arrays, in canonical coordinates, with its border loops.
+struct Secondary_mesh {
+  std::vector<Eigen::Vector3d> input, canonical;
+  std::vector<std::vector<std::size_t>> neighbours;
+  std::vector<std::vector<std::size_t>> border_loops;  ///< vertex cycles, in halfedge order
+  double mean_edge = 0;
+};
+
+template <class TriangleMesh, class VertexPointMap>
+Secondary_mesh make_secondary_mesh(const TriangleMesh& tm, VertexPointMap vpm, const Head_frame& frame)
+{
+  const auto index = get(CGAL::vertex_index, tm);
+  Secondary_mesh m;
+  const std::size_t n = num_vertices(tm);
+  m.input.resize(n);
+  m.canonical.resize(n);
+  m.neighbours.resize(n);
+  for(auto v : vertices(tm)) {
+    const std::size_t i = get(index, v);
+    m.input[i] = to_eigen(get(vpm, v));
+    m.canonical[i] = frame.to_canonical(m.input[i]);
+  }
+  double sum = 0;
+  std::size_t count = 0;
+  for(auto e : edges(tm)) {
+    const std::size_t a = get(index, source(e, tm)), b = get(index, target(e, tm));
+    m.neighbours[a].push_back(b);
+    m.neighbours[b].push_back(a);
+    sum += (m.canonical[a] - m.canonical[b]).norm();
+    ++count;
+  }
+  m.mean_edge = count ? sum / double(count) : 0;
+  std::vector<bool> visited(num_halfedges(tm), false);
+  const auto hindex = get(CGAL::halfedge_index, tm);
+  for(auto h : halfedges(tm)) {
+    if(!CGAL::is_border(h, tm) || visited[get(hindex, h)]) continue;
+    std::vector<std::size_t> loop;
+    for(auto g : CGAL::halfedges_around_face(h, tm)) {
+      visited[get(hindex, g)] = true;
+      loop.push_back(get(index, target(g, tm)));
+    }
+    m.border_loops.push_back(std::move(loop));
+  }
+  return m;
+}
+
+/// the corner-to-corner line of a margin: points are parameterised by their distance along it.
+struct Corner_line {
+  Eigen::Vector3d first, direction;  ///< canonical; unit direction
+  double length = 0;
+  Eigen::Vector3d height_axis;       ///< canonical up made orthogonal to the line
+  double along(const Eigen::Vector3d& c) const { return (c - first).dot(direction); }
+  double height(const Eigen::Vector3d& c) const { return (c - first).dot(height_axis); }
+  double off_line(const Eigen::Vector3d& c) const
+  {
+    const Eigen::Vector3d d = c - first;
+    return (d - d.dot(direction) * direction).norm();
+  }
+};
+
+inline Corner_line make_corner_line(const Eigen::Vector3d& first, const Eigen::Vector3d& second)
+{
+  Corner_line line;
+  line.first = first;
+  line.length = (second - first).norm();
+  line.direction = line.length > 0 ? Eigen::Vector3d((second - first) / line.length) : Eigen::Vector3d::UnitX();
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ() - line.direction.z() * line.direction;
+  if(up.norm() < 1e-9) up = Eigen::Vector3d::UnitY() - line.direction.y() * line.direction;
+  line.height_axis = up.normalized();
+  return line;
+}
+
+/// the two margins of an opening between two corners: the upper and the lower vertex path.
+struct Margins {
+  std::vector<std::size_t> upper, lower;  ///< corner to corner, corners included
+  Corner_line line;                       ///< the line the fractions are measured on
+  std::string source;                     ///< "hole boundary" or "feature line"
+  std::string problem;                    ///< why there are none (empty when found)
+};
+
+inline double mean_height(const Secondary_mesh& m, const Corner_line& line, const std::vector<std::size_t>& path)
+{
+  double sum = 0;
+  for(std::size_t v : path) sum += line.height(m.canonical[v]);
+  return path.empty() ? 0 : sum / double(path.size());
+}
+
+// the cheapest path from a to b through `allowed` vertices, edge cost = length x the mean weight
+// of its ends; empty when b cannot be reached
+inline std::vector<std::size_t> cheapest_path(const Secondary_mesh& m, std::size_t a, std::size_t b,
+                                              const std::vector<char>& allowed, const std::vector<double>& weight)
+{
+  const std::size_t n = m.canonical.size();
+  std::vector<double> cost(n, std::numeric_limits<double>::infinity());
+  std::vector<std::size_t> previous(n, Face_profile::no_vertex);
+  using Entry = std::pair<double, std::size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  cost[a] = 0;
+  queue.push({0, a});
+  while(!queue.empty()) {
+    const auto [c, v] = queue.top();
+    queue.pop();
+    if(c > cost[v]) continue;
+    if(v == b) break;
+    for(std::size_t w : m.neighbours[v]) {
+      if(!allowed[w]) continue;
+      const double next = c + (m.canonical[v] - m.canonical[w]).norm() * 0.5 * (weight[v] + weight[w]);
+      if(next < cost[w]) {
+        cost[w] = next;
+        previous[w] = v;
+        queue.push({next, w});
+      }
+    }
+  }
+  std::vector<std::size_t> path;
+  if(!std::isfinite(cost[b])) return path;
+  for(std::size_t v = b; v != Face_profile::no_vertex; v = previous[v]) path.push_back(v);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+inline double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+  const Eigen::Vector3d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+  return (p - (a + t * ab)).norm();
+}
+
+/// finds the upper and lower margin between corner vertices `a` and `b`: the halves of a border
+/// loop (an open eye or mouth) passing near the corners, or else two vertex-disjoint cheapest
+/// paths through the strip around the corner line that favour high `evaluation` (the feature line
+/// of the area, seed 000 §3.4: "by the feature detection we get the border of the lips, eyes").
+inline Margins find_margins(const Secondary_mesh& m, std::size_t a, std::size_t b, const std::vector<double>& evaluation,
+                            const Secondary_control_point_options& options)
+{
+  Margins margins;
+  const Eigen::Vector3d& ca = m.canonical[a];
+  const Eigen::Vector3d& cb = m.canonical[b];
+  const double width = (cb - ca).norm();
+  if(!(width > 0)) {
+    margins.problem = "the two corners coincide";
+    return margins;
+  }
+
+  // an opening: the shortest nearby loop that is small enough
+  const std::vector<std::size_t>* opening = nullptr;
+  double best_distance = options.margin_search_width * width;
+  for(const auto& loop : m.border_loops) {
+    double perimeter = 0, distance = std::numeric_limits<double>::infinity();
+    for(std::size_t k = 0; k < loop.size(); ++k) {
+      perimeter += (m.canonical[loop[k]] - m.canonical[loop[(k + 1) % loop.size()]]).norm();
+      distance = std::min(distance, distance_to_segment(m.canonical[loop[k]], ca, cb));
+    }
+    if(loop.size() < 4 || perimeter > options.max_opening_perimeter * width) continue;
+    if(distance <= best_distance) best_distance = distance, opening = &loop;
+  }
+  if(opening) {
+    // the fissure ends are the loop vertices nearest the given corners
+    const auto& loop = *opening;
+    std::size_t ia = 0, ib = 0;
+    for(std::size_t k = 0; k < loop.size(); ++k) {
+      if((m.canonical[loop[k]] - ca).norm() < (m.canonical[loop[ia]] - ca).norm()) ia = k;
+      if((m.canonical[loop[k]] - cb).norm() < (m.canonical[loop[ib]] - cb).norm()) ib = k;
+    }
+    if(ia != ib) {
+      std::vector<std::size_t> forward_arc, backward_arc;
+      for(std::size_t k = ia;; k = (k + 1) % loop.size()) {
+        forward_arc.push_back(loop[k]);
+        if(k == ib) break;
+      }
+      for(std::size_t k = ia;; k = (k + loop.size() - 1) % loop.size()) {
+        backward_arc.push_back(loop[k]);
+        if(k == ib) break;
+      }
+      margins.line = make_corner_line(m.canonical[loop[ia]], m.canonical[loop[ib]]);
+      margins.source = "hole boundary";
+      const bool forward_is_upper = mean_height(m, margins.line, forward_arc) >= mean_height(m, margins.line, backward_arc);
+      margins.upper = forward_is_upper ? forward_arc : backward_arc;
+      margins.lower = forward_is_upper ? backward_arc : forward_arc;
+      return margins;
+    }
+  }
+
+  // the feature line: the strip around the corner line
+  margins.line = make_corner_line(ca, cb);
+  margins.source = "feature line";
+  const std::size_t n = m.canonical.size();
+  std::vector<char> allowed(n, 0);
+  double sum = 0;
+  std::size_t count = 0;
+  for(std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d& c = m.canonical[i];
+    const double s = margins.line.along(c) / width;
+    if(s < -0.15 || s > 1.15 || margins.line.off_line(c) > options.margin_search_width * width) continue;
+    allowed[i] = 1;
+    if(std::isfinite(evaluation[i])) sum += evaluation[i], ++count;
+  }
+  allowed[a] = allowed[b] = 1;
+  const double mean = count ? sum / double(count) : 0;
+  std::vector<double> weight(n, 1 / options.feature_floor);
+  for(std::size_t i = 0; i < n; ++i)
+    if(allowed[i] && std::isfinite(evaluation[i]) && mean > 0)
+      weight[i] = 1 / (options.feature_floor + std::clamp(evaluation[i] / mean, 0.0, 3.0));
+  std::vector<std::size_t> first = cheapest_path(m, a, b, allowed, weight);
+  if(first.empty()) {
+    margins.problem = "the corners are not connected within the strip around their line";
+    return margins;
+  }
+  for(std::size_t k = 1; k + 1 < first.size(); ++k) allowed[first[k]] = 0;
+  std::vector<std::size_t> second = cheapest_path(m, a, b, allowed, weight);
+  // a direct edge between the corners leaves no margin vertex: the second path must differ
+  if(second.size() <= 2) second = first;
+  const bool first_is_upper = mean_height(m, margins.line, first) >= mean_height(m, margins.line, second);
+  margins.upper = first_is_upper ? first : second;
+  margins.lower = first_is_upper ? second : first;
+  return margins;
+}
+
+/// the margin vertex nearest the plane orthogonal to the corner line at fraction t; the corners
+/// themselves only when the margin has no other vertex (then `no_vertex`).
+inline std::size_t margin_vertex_at(const Secondary_mesh& m, const Margins& margins, const std::vector<std::size_t>& path, double t)
+{
+  std::size_t best = Face_profile::no_vertex;
+  double best_gap = std::numeric_limits<double>::infinity();
+  for(std::size_t k = 1; k + 1 < path.size(); ++k)
+    if(const double gap = std::abs(margins.line.along(m.canonical[path[k]]) - t * margins.line.length); gap < best_gap)
+      best_gap = gap, best = path[k];
+  return best;
+}
+
+} // namespace internal
+
+/// \ingroup HF_head
+/// returns the names `find_secondary_control_points()` looks for, in the order it reports them.
+inline std::vector<std::string> secondary_control_point_names()
+{
+  std::vector<std::string> names;
+  for(const char* side : {"right", "left"})
+    for(const char* lid : {"upper", "lower"})
+      for(const auto& p : internal::lid_points()) names.push_back(std::string(side) + "_eye_" + lid + "_lid_" + p.suffix);
+  for(const char* line : {"upper_lip_top", "upper_lip_bottom", "lower_lip_top", "lower_lip_bottom"})
+    for(const auto& p : internal::lip_points()) names.push_back(std::string(line) + "_" + p.suffix);
+  for(const char* name : {"nose_bridge", "nose_middle", "columella", "subnasale", "right_nostril", "left_nostril"}) names.push_back(name);
+  for(const char* side : {"right", "left"})
+    for(const char* what : {"_ear_upper_back", "_ear_lower_back", "_ear_middle"}) names.push_back(std::string(side) + what);
+  return names;
+}
+
+/// \ingroup HF_head
+/// finds the secondary control points of seed 000 §3.4 from the primary ones already in
+/// `landmarks` (from `find_control_points()`) and appends them to `landmarks.landmarks`, or to
+/// `landmarks.missing` with a reason; earlier entries with the same names are replaced. Every
+/// point is a mesh vertex (`vertex` = mesh vertex index), in input coordinates.
+///
+/// - Lids (per eye, between its outer and inner corner): the upper and lower lid margin is the
+///   boundary loop of the eye opening when the eye is a hole, else two vertex-disjoint cheapest
+///   paths between the corners that follow the high values of `evaluation` (the feature line);
+///   the point at fraction t is the margin vertex nearest the plane orthogonal to the corner line
+///   at t, t = 1/6, 1/3, 2/3, 5/6 from the outer corner.
+/// - Lips (between the mouth corners, t = 1/4, 1/2, 3/4 from the right one): the lip line (the
+///   upper lip's lower edge and the lower lip's upper edge) as the lid margins; the vermilion
+///   borders as the most forward vertex near the plane above / below the lip line, the lower
+///   one above the labiomental fold.
+/// - Nose: subnasale = `profile.nose_base`; nose_middle, columella and nose_bridge are the most
+///   forward midline vertices at the heights half way from the tip to the root, half way from
+///   the tip to the subnasale, and of the upper lids' 1/3 and 2/3 points; the nostrils are the
+///   nose-area feature vertices (or rim vertices of a nostril hole within half a nose length of
+///   the midline) farthest lateral plus down from the tip.
+/// - Ears (seed's v3, v4, v5): the feature vertex farthest back within the top / bottom quarter
+///   of the ear height, and the ear-area vertex nearest the middle of the ear top and bottom.
+///
+/// \param areas `Head_area` per vertex index
+/// \param evaluation the important-area evaluation per vertex index (|H| by default), NaN where unknown
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& frame, const Face_profile& profile,
+                                   const std::vector<std::int32_t>& areas, const std::vector<double>& evaluation,
+                                   Landmark_set& landmarks, const Secondary_control_point_options& options = {},
+                                   const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using Geometry = internal::Mesh_geometry<TriangleMesh, NamedParameters>;
+  const std::size_t n = num_vertices(tm);
+  if(areas.size() != n || evaluation.size() != n)
+    throw Invalid_input("find_secondary_control_points: one area and one evaluation per vertex expected");
+  if(!(options.margin_search_width > 0) || !(options.max_opening_perimeter > 0) || !(options.feature_floor > 0) ||
+     !(options.lip_search_height > 0) || !(options.ear_rim_fraction > 0 && options.ear_rim_fraction <= 1))
+    throw Invalid_input("find_secondary_control_points: the options must be positive (ear_rim_fraction at most 1)");
+  const internal::Secondary_mesh m = internal::make_secondary_mesh(tm, Geometry::vertex_point_map(tm, np), frame);
+  const auto& c = m.canonical;
+  constexpr std::size_t none = Face_profile::no_vertex;
+
+  const std::vector<std::string> names = secondary_control_point_names();
+  auto is_ours = [&](const std::string& name) { return std::find(names.begin(), names.end(), name) != names.end(); };
+  landmarks.landmarks.erase(std::remove_if(landmarks.landmarks.begin(), landmarks.landmarks.end(),
+                                           [&](const Landmark& l) { return is_ours(l.name); }),
+                            landmarks.landmarks.end());
+  landmarks.missing.erase(std::remove_if(landmarks.missing.begin(), landmarks.missing.end(),
+                                         [&](const Missing_landmark& l) { return is_ours(l.name); }),
+                          landmarks.missing.end());
+  // the primary set, before anything is appended
+  const Landmark_set primary = landmarks;
+
+  auto add = [&](const std::string& name, std::size_t vertex, const std::string& area, const std::string& why_not) {
+    if(vertex == none) landmarks.missing.push_back({name, why_not});
+    else landmarks.landmarks.push_back({name, m.input[vertex], std::int64_t(vertex), area});
+  };
+  // a primary point as a mesh vertex (the given vertex, or the one nearest its position)
+  auto primary_vertex = [&](const std::string& name) {
+    const Landmark* l = primary.find(name);
+    if(!l) return none;
+    if(l->vertex >= 0 && std::size_t(l->vertex) < n) return std::size_t(l->vertex);
+    std::size_t best = none;
+    double best_distance = std::numeric_limits<double>::infinity();
+    for(std::size_t i = 0; i < n; ++i)
+      if(const double d = (m.input[i] - l->position).squaredNorm(); d < best_distance) best_distance = d, best = i;
+    return best;
+  };
+  auto why_missing = [&](const std::string& name) {
+    for(const auto& mis : primary.missing)
+      if(mis.name == name) return name + " is missing (" + mis.reason + ")";
+    return name + " is missing";
+  };
+  auto members_of = [&](int area) {
+    std::vector<std::size_t> members;
+    for(std::size_t i = 0; i < n; ++i)
+      if(areas[i] == area) members.push_back(i);
+    return members;
+  };
+  auto features_of = [&](const std::vector<std::size_t>& members) {
+    double sum = 0;
+    std::size_t count = 0;
+    for(std::size_t i : members)
+      if(std::isfinite(evaluation[i])) sum += evaluation[i], ++count;
+    std::vector<std::size_t> features;
+    for(std::size_t i : members)
+      if(count && std::isfinite(evaluation[i]) && evaluation[i] >= sum / double(count)) features.push_back(i);
+    return features;
+  };
+
+  // eyes
+  std::vector<double> upper_lid_heights;
+  for(const char* side : {"right", "left"}) {
+    const std::string eye = std::string(side) + "_eye";
+    const std::size_t outer = primary_vertex(eye + "_outer"), inner = primary_vertex(eye + "_inner");
+    std::string problem;
+    internal::Margins margins;
+    if(outer == none) problem = why_missing(eye + "_outer");
+    else if(inner == none) problem = why_missing(eye + "_inner");
+    else {
+      margins = internal::find_margins(m, outer, inner, evaluation, options);
+      if(!margins.problem.empty()) problem = "no lid margin between the " + eye + " corners: " + margins.problem;
+    }
+    for(const char* lid : {"upper", "lower"})
+      for(const auto& p : internal::lid_points()) {
+        const std::string name = eye + "_" + lid + "_lid_" + p.suffix;
+        if(!problem.empty()) {
+          landmarks.missing.push_back({name, problem});
+          continue;
+        }
+        const std::size_t v = internal::margin_vertex_at(m, margins, lid == std::string("upper") ? margins.upper : margins.lower, p.t);
+        add(name, v, eye, "the " + std::string(lid) + " lid margin (" + margins.source + ") has no vertex between the corners");
+        if(v != none && lid == std::string("upper") && (p.t == 1.0 / 3 || p.t == 2.0 / 3)) upper_lid_heights.push_back(c[v].z());
+      }
+  }
+
+  // lips
+  {
+    const std::size_t right = primary_vertex("right_mouth_corner"), left = primary_vertex("left_mouth_corner");
+    std::string problem;
+    internal::Margins margins;
+    if(right == none) problem = why_missing("right_mouth_corner");
+    else if(left == none) problem = why_missing("left_mouth_corner");
+    else {
+      margins = internal::find_margins(m, right, left, evaluation, options);
+      if(!margins.problem.empty()) problem = "no lip line between the mouth corners: " + margins.problem;
+    }
+    const double width = margins.line.length;
+    const double slab = std::max(1.5 * m.mean_edge, 0.05 * width);
+    // the vertices near the plane at t, with heights in (low, high), most forward first
+    auto front_in_slab = [&](double t, double low, double high) {
+      std::vector<std::size_t> slab_vertices;
+      for(std::size_t i = 0; i < n; ++i) {
+        const double h = c[i].z();
+        if(h > low && h < high && std::abs(margins.line.along(c[i]) - t * width) <= 0.5 * slab) slab_vertices.push_back(i);
+      }
+      return slab_vertices;
+    };
+    auto most_forward = [&](const std::vector<std::size_t>& candidates) {
+      std::size_t best = none;
+      for(std::size_t i : candidates)
+        if(best == none || c[i].y() > c[best].y()) best = i;
+      return best;
+    };
+    for(const auto& p : internal::lip_points()) {
+      if(!problem.empty()) {
+        for(const char* line : {"upper_lip_top_", "upper_lip_bottom_", "lower_lip_top_", "lower_lip_bottom_"})
+          landmarks.missing.push_back({line + std::string(p.suffix), problem});
+        continue;
+      }
+      const std::size_t upper = internal::margin_vertex_at(m, margins, margins.upper, p.t);
+      const std::size_t lower = internal::margin_vertex_at(m, margins, margins.lower, p.t);
+      const std::string no_line = "the lip line (" + margins.source + ") has no vertex between the corners";
+      add(std::string("upper_lip_bottom_") + p.suffix, upper, "lips", no_line);
+      add(std::string("lower_lip_top_") + p.suffix, lower, "lips", no_line);
+
+      // the upper vermilion border: the most forward vertex above the lip line, below the nose base
+      std::size_t top = none;
+      if(upper != none) {
+        double high = c[upper].z() + options.lip_search_height * width;
+        if(profile.nose_base != none) high = std::min(high, profile.base.z());
+        top = most_forward(front_in_slab(p.t, c[upper].z(), high));
+      }
+      add(std::string("upper_lip_top_") + p.suffix, top, "lips", upper == none ? no_line : "no vertex above the lip line");
+
+      // the lower one: the most forward vertex between the lip line and the labiomental fold,
+      // the deepest dip of the front profile below it (the chin may reach farther forward)
+      std::size_t bottom = none;
+      if(lower != none) {
+        const double high = c[lower].z(), low = high - options.lip_search_height * width;
+        const std::vector<std::size_t> below = front_in_slab(p.t, low, high);
+        const double bin = std::max(m.mean_edge, 0.02 * width);
+        const std::size_t n_bins = std::size_t(std::ceil((high - low) / bin));
+        std::vector<std::size_t> front(n_bins, none);  // bin 0 at the lip line, going down
+        for(std::size_t i : below) {
+          const std::size_t k = std::min(n_bins - 1, std::size_t((high - c[i].z()) / bin));
+          if(front[k] == none || c[i].y() > c[front[k]].y()) front[k] = i;
+        }
+        // the deepest dip: the bin farthest behind the lower of the maxima above and below it
+        std::size_t fold = n_bins;
+        double deepest = 0;
+        for(std::size_t k = 1; k + 1 < n_bins; ++k) {
+          if(front[k] == none) continue;
+          double above = -std::numeric_limits<double>::infinity(), beneath = above;
+          for(std::size_t j = 0; j < k; ++j)
+            if(front[j] != none) above = std::max(above, c[front[j]].y());
+          for(std::size_t j = k + 1; j < n_bins; ++j)
+            if(front[j] != none) beneath = std::max(beneath, c[front[j]].y());
+          if(const double depth = std::min(above, beneath) - c[front[k]].y(); depth > deepest) deepest = depth, fold = k;
+        }
+        std::vector<std::size_t> lip;
+        for(std::size_t k = 0; k < std::min(fold, n_bins); ++k)
+          if(front[k] != none) lip.push_back(front[k]);
+        bottom = most_forward(lip);
+      }
+      add(std::string("lower_lip_bottom_") + p.suffix, bottom, "lips", lower == none ? no_line : "no vertex below the lip line");
+    }
+  }
+
+  // nose
+  {
+    const std::size_t tip = profile.nose_tip;
+    const double band = std::max(0.02 * frame.scale, m.mean_edge);
+    // the most forward vertex of the midline band at height z
+    auto midline_front = [&](double z) {
+      std::size_t best = none;
+      const double half = std::max(0.5 * m.mean_edge, 0.005 * frame.scale);
+      for(std::size_t i = 0; i < n; ++i)
+        if(std::abs(c[i].x() - profile.tip.x()) <= band && std::abs(c[i].z() - z) <= half && (best == none || c[i].y() > c[best].y()))
+          best = i;
+      return best;
+    };
+    const std::string no_tip = "no nose tip in the face profile";
+    const std::string no_root = profile.problems.empty() ? std::string("no nose root") : profile.problems.front();
+    if(tip == none || profile.nose_root == none) {
+      landmarks.missing.push_back({"nose_middle", tip == none ? no_tip : no_root});
+    } else {
+      add("nose_middle", midline_front(0.5 * (profile.tip.z() + profile.root.z())), "nose", "no midline vertex half way between the nose tip and root");
+    }
+    if(tip == none || upper_lid_heights.empty()) {
+      landmarks.missing.push_back({"nose_bridge", tip == none ? no_tip : "no upper lid point was found (the level of the nose bridge)"});
+    } else {
+      double level = 0;
+      for(double z : upper_lid_heights) level += z;
+      add("nose_bridge", midline_front(level / double(upper_lid_heights.size())), "nose", "no midline vertex at the level of the upper lids");
+    }
+    const std::string no_base = tip == none ? no_tip : "no nose base in the face profile (" + (profile.problems.empty() ? std::string("unknown") : profile.problems.front()) + ")";
+    if(tip == none || profile.nose_base == none) {
+      landmarks.missing.push_back({"columella", no_base});
+      landmarks.missing.push_back({"subnasale", no_base});
+    } else {
+      add("columella", midline_front(0.5 * (profile.tip.z() + profile.base.z())), "nose", "no midline vertex half way between the nose tip and base");
+      add("subnasale", profile.nose_base, "nose", "");
+    }
+    const std::vector<std::size_t> nose_members = members_of(nose);
+    std::vector<std::size_t> features = features_of(nose_members);
+    // a modelled nostril is a hole: its rim has no curvature estimate but is the feature itself
+    std::vector<char> on_border(n, 0);
+    for(const auto& loop : m.border_loops)
+      for(std::size_t v : loop) on_border[v] = 1;
+    // ... and the area separation may leave it out: take rims within the nose's reach
+    const double reach = 0.5 * std::max(profile.nose_length, m.mean_edge);
+    if(tip != none)
+      for(std::size_t i = 0; i < n; ++i)
+        if(on_border[i] && !std::isfinite(evaluation[i]) && std::abs(c[i].x() - profile.tip.x()) <= reach &&
+           c[i].y() >= profile.tip.y() - 2 * reach)
+          features.push_back(i);
+    for(const char* side : {"right", "left"}) {
+      const std::string name = std::string(side) + "_nostril";
+      const double sign = side == std::string("right") ? 1 : -1;
+      if(tip == none || profile.nose_base == none) {
+        landmarks.missing.push_back({name, no_base});
+        continue;
+      }
+      if(nose_members.size() < options.min_area_vertices) {
+        landmarks.missing.push_back({name, "the nose area was not found (" + std::to_string(nose_members.size()) + " vertices)"});
+        continue;
+      }
+      // lateral-inferior: between the tip and a little below the base, on this side
+      const double length = std::max(profile.tip.z() - profile.base.z(), m.mean_edge);
+      std::size_t best = none;
+      double best_score = -std::numeric_limits<double>::infinity();
+      for(std::size_t i : features) {
+        const double dx = sign * (c[i].x() - profile.tip.x()), dz = c[i].z() - profile.tip.z();
+        if(dx <= 0 || c[i].z() > profile.tip.z() || c[i].z() < profile.base.z() - 0.5 * length) continue;
+        if(const double score = dx - dz; score > best_score) best_score = score, best = i;
+      }
+      add(name, best, "nose", "no nose feature vertex below the tip on the " + std::string(side) + " side");
+    }
+  }
+
+  // ears
+  for(const int ear : {int(right_ear), int(left_ear)}) {
+    const std::string side = ear == right_ear ? "right" : "left";
+    const std::size_t top = primary_vertex(side + "_ear_top"), bottom = primary_vertex(side + "_ear_bottom");
+    const std::vector<std::size_t> members = members_of(ear);
+    std::string problem;
+    if(top == none) problem = why_missing(side + "_ear_top");
+    else if(bottom == none) problem = why_missing(side + "_ear_bottom");
+    else if(members.size() < options.min_area_vertices) problem = "the " + side + " ear area was not found";
+    if(!problem.empty()) {
+      for(const char* what : {"_ear_upper_back", "_ear_lower_back", "_ear_middle"}) landmarks.missing.push_back({side + what, problem});
+      continue;
+    }
+    const std::vector<std::size_t> features = features_of(members);
+    const double height = c[top].z() - c[bottom].z();
+    auto farthest_back = [&](double low, double high) {
+      std::size_t best = none;
+      for(std::size_t i : features)
+        if(c[i].z() >= low && c[i].z() <= high && (best == none || c[i].y() < c[best].y())) best = i;
+      return best;
+    };
+    const double quarter = options.ear_rim_fraction * height;
+    add(side + "_ear_upper_back", farthest_back(c[top].z() - quarter, c[top].z()), head_area_name(ear), "no ear feature vertex in the top quarter");
+    add(side + "_ear_lower_back", farthest_back(c[bottom].z(), c[bottom].z() + quarter), head_area_name(ear), "no ear feature vertex in the bottom quarter");
+    const Eigen::Vector3d middle = 0.5 * (c[top] + c[bottom]);
+    std::size_t nearest = none;
+    for(std::size_t i : members)
+      if(nearest == none || (c[i] - middle).squaredNorm() < (c[nearest] - middle).squaredNorm()) nearest = i;
+    add(side + "_ear_middle", nearest, head_area_name(ear), "");
+  }
+}
+
+} // namespace CGAL_Head_features
+
+#endif // CGAL_HEAD_FEATURES_SECONDARY_CONTROL_POINTS_H

@@ -1,0 +1,335 @@
+// Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
+#include <CGAL_Head_features/head/secondary_control_points.h>
+
+#include "head_pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace HF = CGAL_Head_features;
+namespace fs = std::filesystem;
+using HF::Mesh;
+
+namespace {
+
+// a flat face in the x-z plane (forward +y, up +z) on a grid of spacing h, with an elliptical
+// eye of half width a and half height b centred at the origin, cut out as a hole if asked
+struct Flat_eye {
+  Mesh mesh;
+  double h = 0.2, a = 3, b = 1;
+  std::size_t outer = 0, inner = 0;  // the ends of the eye on +x and -x
+  double max_edge = 0;
+};
+
+double ellipse_level(const Flat_eye& e, const Eigen::Vector3d& p)
+{
+  return (p.x() / e.a) * (p.x() / e.a) + (p.z() / e.b) * (p.z() / e.b);
+}
+
+Flat_eye make_flat_eye(bool hole)
+{
+  Flat_eye e;
+  const int nx = 50, nz = 30;  // [-5, 5] x [-3, 3]
+  std::map<std::pair<int, int>, Mesh::Vertex_index> index;
+  auto vertex = [&](int i, int k) {
+    auto it = index.find({i, k});
+    if(it != index.end()) return it->second;
+    const auto v = e.mesh.add_vertex(Mesh::Point(-5 + e.h * i, 0, -3 + e.h * k));
+    index[{i, k}] = v;
+    return v;
+  };
+  auto inside = [&](double x, double z) { return (x / e.a) * (x / e.a) + (z / e.b) * (z / e.b) < 1; };
+  for(int i = 0; i < nx; ++i)
+    for(int k = 0; k < nz; ++k) {
+      const double x0 = -5 + e.h * i, z0 = -3 + e.h * k;
+      // two triangles per cell, each dropped when its centroid lies in the eye
+      if(!(hole && inside(x0 + 2 * e.h / 3, z0 + e.h / 3))) e.mesh.add_face(vertex(i, k), vertex(i + 1, k), vertex(i + 1, k + 1));
+      if(!(hole && inside(x0 + e.h / 3, z0 + 2 * e.h / 3))) e.mesh.add_face(vertex(i, k), vertex(i + 1, k + 1), vertex(i, k + 1));
+    }
+  std::size_t best_outer = 0, best_inner = 0;
+  double x_max = -1e300, x_min = 1e300;
+  for(auto v : e.mesh.vertices()) {
+    const auto& p = e.mesh.point(v);
+    // the eye's ends: on the hole's boundary, or on the feature curve of a closed eye
+    const bool on_eye = hole ? bool(CGAL::is_border(v, e.mesh)) && std::abs(p.x()) < 4 && std::abs(p.z()) < 2
+                             : std::abs(p.z()) < 0.5 * e.h && std::abs(p.x()) <= e.a + 1e-9;
+    if(!on_eye) continue;
+    if(p.x() > x_max) x_max = p.x(), best_outer = v.idx();
+    if(p.x() < x_min) x_min = p.x(), best_inner = v.idx();
+  }
+  e.outer = best_outer;
+  e.inner = best_inner;
+  for(auto ed : e.mesh.edges())
+    e.max_edge = std::max(e.max_edge, std::sqrt(CGAL::squared_distance(e.mesh.point(e.mesh.source(ed.halfedge())),
+                                                                       e.mesh.point(e.mesh.target(ed.halfedge())))));
+  return e;
+}
+
+HF::Landmark_set eye_corners(const Flat_eye& e)
+{
+  HF::Landmark_set set;
+  for(const auto& [name, v] : {std::pair<std::string, std::size_t>{"right_eye_outer", e.outer}, {"right_eye_inner", e.inner}}) {
+    const auto& p = e.mesh.point(Mesh::Vertex_index(std::uint32_t(v)));
+    set.landmarks.push_back({name, Eigen::Vector3d(p.x(), p.y(), p.z()), std::int64_t(v), "right_eye"});
+  }
+  set.missing.push_back({"left_eye_outer", "test: no left eye"});
+  set.missing.push_back({"left_eye_inner", "test: no left eye"});
+  return set;
+}
+
+HF::Landmark_set run_on_flat_eye(const Flat_eye& e, const std::vector<double>& evaluation)
+{
+  HF::Landmark_set set = eye_corners(e);
+  const std::vector<std::int32_t> areas(e.mesh.number_of_vertices(), HF::right_eye);
+  HF::find_secondary_control_points(e.mesh, HF::Head_frame{}, HF::Face_profile{}, areas, evaluation, set);
+  return set;
+}
+
+// lid points lie between the corners' projections at their fraction within one edge length (the
+// margin vertex nearest the plane is at most half an edge away from it, the corners themselves
+// sit up to half an edge off the ideal ends), upper above lower
+void expect_lid_points_follow_the_definition(const Flat_eye& e, const HF::Landmark_set& set, double margin_tolerance)
+{
+  const Eigen::Vector3d outer = set.find("right_eye_outer")->position, inner = set.find("right_eye_inner")->position;
+  const double length = (inner - outer).norm();
+  const Eigen::Vector3d u = (inner - outer) / length;
+  for(const auto& p : HF::internal::lid_points()) {
+    const HF::Landmark* upper = set.find(std::string("right_eye_upper_lid_") + p.suffix);
+    const HF::Landmark* lower = set.find(std::string("right_eye_lower_lid_") + p.suffix);
+    ASSERT_NE(upper, nullptr) << p.suffix;
+    ASSERT_NE(lower, nullptr) << p.suffix;
+    for(const HF::Landmark* l : {upper, lower}) {
+      EXPECT_NEAR((l->position - outer).dot(u), p.t * length, e.max_edge) << l->name;
+      // on the margin: the ellipse through the eye's ends, within the grid's resolution
+      EXPECT_NEAR(ellipse_level(e, l->position), 1.0, margin_tolerance) << l->name;
+    }
+    EXPECT_GT(upper->position.z(), lower->position.z() + e.b) << p.suffix;
+  }
+}
+
+std::string read_text(const fs::path& path)
+{
+  std::ifstream is(path);
+  std::stringstream buffer;
+  buffer << is.rdbuf();
+  return buffer.str();
+}
+
+struct Scored_head {
+  HF::Landmark_set predicted;
+  HF::Landmark_score score;
+};
+
+// runs the pipeline, then the secondary points on its primary ones, and prints every
+// secondary ground-truth landmark's error in % of the IOD with the C++ scorer
+Scored_head score_secondary(const fs::path& mesh_path, const std::string& stem)
+{
+  Scored_head out;
+  Mesh mesh;
+  HF::read_triangle_mesh(mesh_path, mesh);
+  const HF::Head_pipeline_result result = HF::run_head_pipeline(mesh);
+  EXPECT_TRUE(result.frame.found) << result.frame.reason;
+  out.predicted = result.landmarks;
+  HF::find_secondary_control_points(mesh, result.frame.frame, result.separation.profile, result.area_of_vertex,
+                                    result.evaluation, out.predicted);
+  const HF::Landmark_set gt =
+      HF::landmarks_from_json(HF::parse_json(read_text(fs::path(HF_SHARED_DATA_DIR) / (stem + ".landmarks.json"))));
+  out.score = HF::score_landmarks(gt, out.predicted);
+  const std::vector<std::string> ours = HF::secondary_control_point_names();
+  std::cout << "== " << stem << ": secondary landmarks (IOD " << out.score.iod << ")\n";
+  for(const auto& e : out.score.errors) {
+    if(std::find(ours.begin(), ours.end(), e.name) == ours.end()) continue;
+    if(e.missing) std::printf("   %-28s missing\n", e.name.c_str());
+    else std::printf("   %-28s %7.2f %% IOD\n", e.name.c_str(), 100 * e.nme);
+  }
+  for(const auto& m : out.predicted.missing)
+    if(std::find(ours.begin(), ours.end(), m.name) != ours.end()) std::printf("   missing %s: %s\n", m.name.c_str(), m.reason.c_str());
+  return out;
+}
+
+double nme_of(const HF::Landmark_score& score, const std::string& name)
+{
+  const HF::Landmark_error* e = score.find(name);
+  return e && !e->missing ? e->nme : std::numeric_limits<double>::infinity();
+}
+
+void expect_each_name_once(const HF::Landmark_set& set)
+{
+  std::map<std::string, int> count;
+  for(const auto& l : set.landmarks) ++count[l.name];
+  for(const auto& m : set.missing) ++count[m.name];
+  for(const std::string& name : HF::secondary_control_point_names()) EXPECT_EQ(count[name], 1) << name;
+  for(const auto& m : set.missing) EXPECT_FALSE(m.reason.empty()) << m.name;
+}
+
+} // namespace
+
+TEST(SecondaryControlPoints, NamesAreUniqueAndCoverTheGroundTruth)
+{
+  const std::vector<std::string> names = HF::secondary_control_point_names();
+  // 8 lid points per eye, 12 lip points, 6 nose points, 3 points per ear
+  EXPECT_EQ(names.size(), 2u * 8 + 12 + 6 + 2 * 3);
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
+  for(const char* gt : {"right_eye_upper_lid_outer", "right_eye_upper_lid_inner", "right_eye_lower_lid_outer",
+                        "right_eye_lower_lid_inner", "left_eye_upper_lid_outer", "left_eye_upper_lid_inner",
+                        "left_eye_lower_lid_outer", "left_eye_lower_lid_inner", "upper_lip_top_mid", "lower_lip_bottom_mid",
+                        "nose_bridge", "right_nostril", "left_nostril"})
+    EXPECT_NE(std::find(names.begin(), names.end(), gt), names.end()) << gt;
+}
+
+TEST(SecondaryControlPoints, LidPointsOnAnOpenEyeFollowTheHoleBoundary)
+{
+  const Flat_eye e = make_flat_eye(true);
+  const HF::Landmark_set set = run_on_flat_eye(e, std::vector<double>(e.mesh.number_of_vertices(), 0.0));
+  // the hole's boundary is the staircase of grid edges along the ellipse: its vertices lie
+  // within about one grid step h of it, i.e. within 2h/b = 0.4 of level 1 near the top
+  expect_lid_points_follow_the_definition(e, set, 2 * e.h / e.b);
+  for(const auto& l : set.landmarks)
+    if(l.name.rfind("right_eye_", 0) == 0 && l.name.find("_lid_") != std::string::npos) {
+      EXPECT_TRUE(bool(CGAL::is_border(Mesh::Vertex_index(std::uint32_t(l.vertex)), e.mesh))) << l.name;
+    }
+}
+
+TEST(SecondaryControlPoints, LidPointsOnAClosedEyeFollowTheFeatureLine)
+{
+  const Flat_eye e = make_flat_eye(false);
+  // the feature line: high evaluation on the grid vertices next to the ellipse, as a crease
+  // detector would give, and low elsewhere
+  std::vector<double> evaluation(e.mesh.number_of_vertices(), 0.1);
+  for(auto v : e.mesh.vertices()) {
+    const auto& p = e.mesh.point(v);
+    if(std::abs(ellipse_level(e, Eigen::Vector3d(p.x(), p.y(), p.z())) - 1) < 2 * e.h / e.b) evaluation[v.idx()] = 1;
+  }
+  const HF::Landmark_set set = run_on_flat_eye(e, evaluation);
+  expect_lid_points_follow_the_definition(e, set, 2 * e.h / e.b);
+}
+
+TEST(SecondaryControlPoints, MissingCornersMakeTheirPointsMissingWithAReason)
+{
+  const Flat_eye e = make_flat_eye(true);
+  HF::Landmark_set set = run_on_flat_eye(e, std::vector<double>(e.mesh.number_of_vertices(), 0.0));
+  expect_each_name_once(set);
+  for(const auto& m : set.missing) {
+    if(m.name.rfind("left_eye_", 0) == 0 && m.name.find("_lid_") != std::string::npos) {
+      EXPECT_NE(m.reason.find("left_eye_outer is missing (test: no left eye)"), std::string::npos) << m.reason;
+    }
+    if(m.name.find("_lip_") != std::string::npos) {
+      EXPECT_NE(m.reason.find("right_mouth_corner is missing"), std::string::npos) << m.reason;
+    }
+    if(m.name.find("_ear_") != std::string::npos && m.name.find("_ear_top") == std::string::npos && m.name.find("_ear_bottom") == std::string::npos) {
+      EXPECT_NE(m.reason.find("_ear_top is missing"), std::string::npos) << m.reason;
+    }
+  }
+  // no face profile: every nose point is missing, never invented
+  for(const char* name : {"nose_bridge", "nose_middle", "columella", "subnasale", "right_nostril", "left_nostril"})
+    EXPECT_EQ(set.find(name), nullptr) << name;
+  // all 8 right-eye lid points were found; running again replaces them instead of adding copies
+  std::size_t found = set.landmarks.size();
+  EXPECT_EQ(found, 2u + 8u);
+  const std::vector<std::int32_t> areas(e.mesh.number_of_vertices(), HF::right_eye);
+  HF::find_secondary_control_points(e.mesh, HF::Head_frame{}, HF::Face_profile{}, areas,
+                                    std::vector<double>(e.mesh.number_of_vertices(), 0.0), set);
+  EXPECT_EQ(set.landmarks.size(), found);
+  expect_each_name_once(set);
+}
+
+TEST(SecondaryControlPoints, RejectsInconsistentInput)
+{
+  const Flat_eye e = make_flat_eye(true);
+  HF::Landmark_set set = eye_corners(e);
+  const std::vector<std::int32_t> areas(e.mesh.number_of_vertices(), HF::right_eye);
+  EXPECT_THROW(HF::find_secondary_control_points(e.mesh, HF::Head_frame{}, HF::Face_profile{}, areas, std::vector<double>(3, 0.0), set),
+               HF::Invalid_input);
+  HF::Secondary_control_point_options bad;
+  bad.ear_rim_fraction = 0;
+  EXPECT_THROW(HF::find_secondary_control_points(e.mesh, HF::Head_frame{}, HF::Face_profile{}, areas,
+                                                 std::vector<double>(e.mesh.number_of_vertices(), 0.0), set, bad),
+               HF::Invalid_input);
+}
+
+// The real heads: the secondary points hang from the primary ones, so their errors include the
+// primary corners' errors (printed by test_head_pipeline); the bounds are the measured errors
+// of this pipeline with head room, see the comments.
+TEST(SecondaryControlPoints, MannequinDevil)
+{
+  const fs::path path = fs::path(HF_SAMPLES_DIR) / "mannequin-devil.off";
+  if(!fs::exists(path)) GTEST_SKIP() << path << " is missing (run ./setup.sh samples)";
+  if(!fs::exists(fs::path(HF_SHARED_DATA_DIR) / "mannequin-devil.landmarks.json"))
+    GTEST_SKIP() << "the ground truth in " << HF_SHARED_DATA_DIR << " is missing";
+  const Scored_head run = score_secondary(path, "mannequin-devil");
+  expect_each_name_once(run.predicted);
+  // measured: lid points 1.3-11.1 % IOD (median 8.9 %). The eyes are sculpted almost shut, so
+  // both rims of the slit lie within 0.2 units (1.5 % IOD) of each other and the error is the
+  // primary corners' (4-8.5 % IOD) carried along the corner line; bound with ~1/3 head room.
+  std::vector<double> lids;
+  for(const char* side : {"right", "left"})
+    for(const char* which : {"upper_lid_outer", "upper_lid_inner", "lower_lid_outer", "lower_lid_inner"}) {
+      const std::string name = std::string(side) + "_eye_" + which;
+      EXPECT_LT(nme_of(run.score, name), 0.15) << name;
+      lids.push_back(nme_of(run.score, name));
+    }
+  std::sort(lids.begin(), lids.end());
+  EXPECT_LT(0.5 * (lids[3] + lids[4]), 0.11);
+  // measured 5.0 and 1.55 % IOD; the ground truth's own uncertainty is 0.5-0.7 units (4-5 % IOD)
+  EXPECT_LT(nme_of(run.score, "upper_lip_top_mid"), 0.08);
+  EXPECT_LT(nme_of(run.score, "lower_lip_bottom_mid"), 0.05);
+  // measured 0 (the bridge coincides with the root on this mesh) and 2.4-2.6 % IOD
+  EXPECT_LT(nme_of(run.score, "nose_bridge"), 0.03);
+  for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(nme_of(run.score, name), 0.05) << name;
+  // every secondary point is found on this complete head
+  for(const std::string& name : HF::secondary_control_point_names()) EXPECT_NE(run.predicted.find(name), nullptr) << name;
+}
+
+TEST(SecondaryControlPoints, WaltHead)
+{
+  const fs::path path = fs::path(HF_SHARED_DATA_DIR) / "WaltHead.obj";
+  if(!fs::exists(path)) GTEST_SKIP() << path << " is missing (/work/shared/data)";
+  const Scored_head run = score_secondary(path, "WaltHead");
+  expect_each_name_once(run.predicted);
+  // the eyes, mouth and nostrils are holes, and the hole-boundary rule is how the ground truth
+  // was proposed too: measured 0.00 % IOD for every point found. Bound by the annotation
+  // uncertainty (0.5 units = 2.3 % IOD on the lids, 0.6-0.7 on the lips, 0.8 on the nose).
+  for(const char* side : {"right", "left"})
+    for(const char* which : {"upper_lid_outer", "upper_lid_inner", "lower_lid_outer", "lower_lid_inner"}) {
+      const std::string name = std::string(side) + "_eye_" + which;
+      EXPECT_LT(nme_of(run.score, name), 0.023) << name;
+    }
+  for(const char* name : {"upper_lip_top_mid", "lower_lip_bottom_mid"}) EXPECT_LT(nme_of(run.score, name), 0.028) << name;
+  for(const char* name : {"nose_bridge", "right_nostril", "left_nostril"}) EXPECT_LT(nme_of(run.score, name), 0.037) << name;
+  // the ear points exist exactly when the ear's top and bottom do
+  for(const char* side : {"right", "left"}) {
+    const bool ear = run.predicted.find(std::string(side) + "_ear_top") && run.predicted.find(std::string(side) + "_ear_bottom");
+    for(const char* what : {"_ear_upper_back", "_ear_lower_back", "_ear_middle"}) {
+      EXPECT_EQ(run.predicted.find(side + std::string(what)) != nullptr, ear) << side << what;
+    }
+  }
+}
+
+TEST(SecondaryControlPoints, SfmReference)
+{
+  const fs::path path = fs::path(HF_SHARED_DATA_DIR) / "sfm_reference.obj";
+  if(!fs::exists(path)) GTEST_SKIP() << path << " is missing (/work/shared/data)";
+  const Scored_head run = score_secondary(path, "sfm_reference");
+  expect_each_name_once(run.predicted);
+  // a face only, 845 vertices: lid points exist exactly when the eye corners do
+  for(const char* side : {"right", "left"}) {
+    const bool corners = run.predicted.find(std::string(side) + "_eye_outer") && run.predicted.find(std::string(side) + "_eye_inner");
+    for(const auto& p : HF::internal::lid_points()) {
+      const std::string name = std::string(side) + "_eye_upper_lid_" + p.suffix;
+      EXPECT_EQ(run.predicted.find(name) != nullptr, corners) << name;
+    }
+  }
+  // measured 0.00 and 4.1 % IOD on the lips and 11.9 % IOD on the nostrils: the mesh's edges are
+  // ~5 % IOD long, so a one-vertex miss costs that much
+  EXPECT_LT(nme_of(run.score, "upper_lip_top_mid"), 0.03);
+  EXPECT_LT(nme_of(run.score, "lower_lip_bottom_mid"), 0.07);
+  for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(nme_of(run.score, name), 0.15) << name;
+  for(const char* name : {"right_ear_upper_back", "left_ear_middle"}) EXPECT_EQ(run.predicted.find(name), nullptr) << name;
+}
