@@ -913,3 +913,182 @@ TEST_F(MeshIo, PrepareOutputDirectory)
   EXPECT_THROW(HF::prepare_output_directory(file, {}), HF::Io_error);
   EXPECT_THROW(HF::prepare_output_directory(dir_ / "results", {dir_ / "results"}), HF::Io_error);
 }
+
+namespace {
+
+/// a jittered open grid of `nx` x `ny` vertices with irrational-looking coordinates (all 17 digits
+/// matter), as points and CCW triangles; vertex i + nx j is at grid node (i, j).
+struct Grid_soup {
+  std::vector<Point> points;
+  std::vector<std::array<std::size_t, 3>> triangles;
+  std::size_t nx = 0, ny = 0;
+};
+
+Grid_soup jittered_grid(std::size_t nx, std::size_t ny)
+{
+  Grid_soup grid;
+  grid.nx = nx;
+  grid.ny = ny;
+  std::uint64_t state = 12345;
+  const auto jitter = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return double(state >> 11) / double(1ull << 53) - 0.5;
+  };
+  for(std::size_t j = 0; j < ny; ++j)
+    for(std::size_t i = 0; i < nx; ++i) {
+      const double x = double(i) / 3.0 + 0.2 * jitter(), y = double(j) / 7.0 + 0.05 * jitter();
+      grid.points.emplace_back(x, y, std::sin(x) * std::cos(y) + 1e-3 * jitter());
+    }
+  for(std::size_t j = 0; j + 1 < ny; ++j)
+    for(std::size_t i = 0; i + 1 < nx; ++i) {
+      const std::size_t a = i + nx * j, b = a + 1, c = a + nx + 1, d = a + nx;
+      grid.triangles.push_back({a, b, c});
+      grid.triangles.push_back({a, c, d});
+    }
+  return grid;
+}
+
+std::string grid_off(const Grid_soup& grid)
+{
+  std::ostringstream s;
+  s << std::setprecision(17) << "OFF\n" << grid.points.size() << ' ' << grid.triangles.size() << " 0\n";
+  for(const Point& p : grid.points)
+    s << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+  for(const auto& t : grid.triangles)
+    s << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+  return s.str();
+}
+
+std::string grid_obj(const Grid_soup& grid)
+{
+  std::ostringstream s;
+  s << std::setprecision(17) << "# grid\no grid\n";
+  for(const Point& p : grid.points)
+    s << "v " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+  s << "vn 0 0 1\n";
+  for(const auto& t : grid.triangles)
+    s << "f " << t[0] + 1 << "//1 " << t[1] + 1 << "//1 " << t[2] + 1 << "//1\n";
+  return s.str();
+}
+
+/// binary PLY with double coordinates, an extra float per vertex and a uchar-int face list.
+std::string grid_binary_ply(const Grid_soup& grid)
+{
+  std::ostringstream header;
+  header << "ply\nformat binary_little_endian 1.0\ncomment jittered grid\nelement vertex " << grid.points.size()
+         << "\nproperty double x\nproperty double y\nproperty double z\nproperty float quality\nelement face "
+         << grid.triangles.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string bytes = header.str();
+  for(const Point& p : grid.points) {
+    for(int c = 0; c < 3; ++c) {
+      char raw[8];
+      const double x = p[c];
+      std::memcpy(raw, &x, 8);
+      bytes.append(raw, 8);
+    }
+    append_float(bytes, 0.5f);
+  }
+  for(const auto& t : grid.triangles) {
+    bytes.push_back(char(3));
+    for(std::size_t i : t)
+      append_uint32(bytes, std::uint32_t(i));
+  }
+  return bytes;
+}
+
+/// asserts that `mesh` has exactly the grid's points in order and its triangles in order, each
+/// with the same cyclic vertex order (the mesh may start a face at another corner).
+void expect_same_mesh_as_grid(const Mesh& mesh, const Grid_soup& grid)
+{
+  ASSERT_EQ(mesh.number_of_vertices(), grid.points.size());
+  ASSERT_EQ(mesh.number_of_faces(), grid.triangles.size());
+  for(std::size_t i = 0; i < grid.points.size(); ++i)
+    ASSERT_EQ(mesh.point(Vertex(i)), grid.points[i]) << "vertex " << i;  // exact: 17 digits round-trip
+  std::size_t f = 0;
+  for(Mesh::Face_index face : mesh.faces()) {
+    std::vector<std::size_t> corners;
+    for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(face), mesh))
+      corners.push_back(std::size_t(v));
+    ASSERT_EQ(corners.size(), 3u);
+    const auto& t = grid.triangles[f];
+    const bool same_cycle = (corners[0] == t[0] && corners[1] == t[1] && corners[2] == t[2]) ||
+                            (corners[0] == t[1] && corners[1] == t[2] && corners[2] == t[0]) ||
+                            (corners[0] == t[2] && corners[1] == t[0] && corners[2] == t[1]);
+    ASSERT_TRUE(same_cycle) << "face " << f;
+    ++f;
+  }
+}
+
+void expect_clean_grid_read(const Mesh& mesh, const HF::Read_report& r, const Grid_soup& grid)
+{
+  EXPECT_EQ(r.number_of_repairs(), 0u);
+  EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
+  EXPECT_TRUE(r.vertex_order_preserved());
+  EXPECT_TRUE(r.file_indices_unchanged());
+  EXPECT_EQ(r.file_vertices, grid.points.size());
+  EXPECT_EQ(r.file_faces, grid.triangles.size());
+  EXPECT_EQ(r.n_vertices, grid.points.size());
+  EXPECT_EQ(r.n_faces, grid.triangles.size());
+  EXPECT_EQ(r.degenerate_faces, 0u);
+  EXPECT_EQ(r.border_vertices, 2 * (grid.nx + grid.ny) - 4);  // the rim of the grid
+  EXPECT_EQ(r.boundary_loops, 1u);
+  EXPECT_EQ(r.connected_components, 1u);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(mesh));  // the clean path links halfedges itself
+  expect_same_mesh_as_grid(mesh, grid);
+}
+
+} // namespace
+
+TEST_F(MeshIo, LargeCleanOffReadsWithoutRepairInFileOrder)
+{
+  const Grid_soup grid = jittered_grid(150, 120);
+  Mesh mesh;
+  const HF::Read_report r = read(write_text("grid.off", grid_off(grid)), mesh);
+  expect_clean_grid_read(mesh, r, grid);
+}
+
+TEST_F(MeshIo, LargeCleanObjReadsWithoutRepairInFileOrder)
+{
+  const Grid_soup grid = jittered_grid(150, 120);
+  Mesh mesh;
+  const HF::Read_report r = read(write_text("grid.obj", grid_obj(grid)), mesh);
+  expect_clean_grid_read(mesh, r, grid);
+}
+
+TEST_F(MeshIo, LargeCleanBinaryPlyReadsWithoutRepairInFileOrder)
+{
+  const Grid_soup grid = jittered_grid(150, 120);
+  Mesh mesh;
+  const HF::Read_report r = read(write_bytes("grid.ply", grid_binary_ply(grid)), mesh);
+  expect_clean_grid_read(mesh, r, grid);
+}
+
+TEST_F(MeshIo, RepairPathBuildsTheSameMeshAsTheCleanPath)
+{
+  // one isolated point at the end sends the file through the full repair pipeline, which must
+  // give the mesh the clean path gives
+  const Grid_soup grid = jittered_grid(40, 30);
+  std::string text = grid_off(grid);
+  const std::string counts = std::to_string(grid.points.size()) + ' ';
+  text.replace(text.find(counts), counts.size(), std::to_string(grid.points.size() + 1) + ' ');
+  const std::string first_face = "\n3 ";
+  text.insert(text.find(first_face) + 1, "100 100 100\n");
+  Mesh mesh;
+  const HF::Read_report r = read(write_text("grid_isolated.off", text), mesh);
+  EXPECT_EQ(r.isolated_vertices_removed, 1u);
+  EXPECT_EQ(r.number_of_repairs(), 1u);
+  EXPECT_EQ(r.file_to_mesh.back(), HF::Read_report::no_vertex);
+  expect_same_mesh_as_grid(mesh, grid);
+}
+
+TEST_F(MeshIo, TriangleWithItsFlippedCopyIsNotTakenAsClean)
+{
+  // each directed edge occurs once and both vertex fans close, so only the vertex-set check of
+  // the clean-soup test sees the duplicate
+  Mesh mesh;
+  const HF::Read_report r =
+      read(write_text("flipped_copy.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 2 1\n"), mesh);
+  EXPECT_EQ(r.duplicate_faces_removed, 1u);
+  EXPECT_EQ(r.n_faces, 1u);
+  EXPECT_EQ(r.border_vertices, 3u);
+}

@@ -26,10 +26,13 @@
 #include <CGAL/boost/graph/properties.h>
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -39,6 +42,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -170,8 +174,16 @@ inline std::string read_file_head(const std::filesystem::path& path, std::size_t
 
 inline std::string read_whole_file(const std::filesystem::path& path)
 {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  // one read of the known size: a streambuf iterator costs ~5 ns per byte on an 80 MB file
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  const std::streamoff size = in.tellg();
+  if(size <= 0)
+    return {};
+  std::string content(static_cast<std::size_t>(size), '\0');
+  in.seekg(0);
+  in.read(&content[0], size);
+  content.resize(static_cast<std::size_t>(std::max<std::streamsize>(0, in.gcount())));
+  return content;
 }
 
 inline bool looks_binary(const std::string& head)
@@ -529,24 +541,28 @@ void measure_mesh_topology(const TriangleMesh& tm, Read_report& report)
     if(CGAL::is_border(v, tm))
       ++report.border_vertices;
 
-  std::set<halfedge_descriptor> walked;
+  // vector-backed maps instead of std::set / std::map: these walks were a tenth of a 1M-vertex read
+  auto walked = get(CGAL::dynamic_halfedge_property_t<bool>(), tm);
+  for(halfedge_descriptor h : halfedges(tm))
+    put(walked, h, false);
   report.boundary_loops = 0;
   for(halfedge_descriptor h : halfedges(tm)) {
-    if(!CGAL::is_border(h, tm) || walked.count(h) != 0)
+    if(!CGAL::is_border(h, tm) || get(walked, h))
       continue;
     ++report.boundary_loops;
     halfedge_descriptor g = h;
     do {
-      walked.insert(g);
+      put(walked, g, true);
       g = next(g, tm);
     } while(g != h);
   }
 
   // union-find over faces through their shared edges
-  std::map<face_descriptor, std::size_t> face_id;
+  auto face_id = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
+  std::size_t n_faces = 0;
   for(face_descriptor f : faces(tm))
-    face_id.emplace(f, face_id.size());
-  std::vector<std::size_t> parent(face_id.size());
+    put(face_id, f, n_faces++);
+  std::vector<std::size_t> parent(n_faces);
   for(std::size_t i = 0; i < parent.size(); ++i)
     parent[i] = i;
   const auto root = [&](std::size_t i) {
@@ -558,7 +574,7 @@ void measure_mesh_topology(const TriangleMesh& tm, Read_report& report)
     const halfedge_descriptor o = opposite(h, tm);
     if(CGAL::is_border(h, tm) || CGAL::is_border(o, tm))
       continue;
-    parent[root(face_id[face(h, tm)])] = root(face_id[face(o, tm)]);
+    parent[root(get(face_id, face(h, tm)))] = root(get(face_id, face(o, tm)));
   }
   report.connected_components = 0;
   for(std::size_t i = 0; i < parent.size(); ++i)
@@ -566,128 +582,520 @@ void measure_mesh_topology(const TriangleMesh& tm, Read_report& report)
       ++report.connected_components;
 }
 
-} // namespace internal
+/// a polygon soup as a fast reader returns it: face f is `corners[face_begin[f] .. face_begin[f + 1])`.
+template <class Point>
+struct Flat_soup {
+  std::vector<Point> points;
+  std::vector<std::size_t> corners;
+  std::vector<std::size_t> face_begin{0};
 
-/// \ingroup HF_io
-/// reads a triangle mesh from an OFF, OBJ, PLY (ASCII or binary), STL (ASCII or binary) or GOCAD
-/// TSurf file into the empty `mesh`, repairing it as CGAL's soup repair does and reporting every
-/// change.
-///
-/// Pipeline (Facts §4, GUIDE §7): `CGAL::IO::read_polygon_soup` -> checks (finite coordinates,
-/// indices in range, faces of >= 3 vertices) -> the steps of `PMP::repair_polygon_soup` one by one
-/// (merge duplicate points, simplify and split pinched polygons, drop collapsed and duplicate
-/// faces) -> drop isolated points -> `PMP::orient_polygon_soup` (re-orients, cuts non-manifold
-/// edges and vertices) -> `PMP::polygon_soup_to_polygon_mesh` -> `PMP::triangulate_faces` ->
-/// optional `PMP::remove_degenerate_faces` -> `PMP::duplicate_non_manifold_vertices` ->
-/// `PMP::remove_isolated_vertices`. The mesh is filled only at the end, so on an exception it
-/// stays empty.
-///
-/// Vertex order: when no point is merged or removed, mesh vertex i is file vertex i. Otherwise the
-/// kept vertices keep their relative file order (isolated points are removed without CGAL's
-/// swap-with-last) and copies made by non-manifold repair come last; `Read_report::mesh_to_file`
-/// and `file_to_mesh` translate indices either way.
-///
-/// \tparam TriangleMesh a model of `MutableFaceGraph` with an internal `vertex_point` map whose
-///         point type has a CGAL kernel (e.g. `CGAL::Surface_mesh<K::Point_3>`)
-/// \param path the file; the format is chosen by its extension, case-insensitively
-/// \param mesh the output; \pre empty (checked: CGAL readers would append; throws `Io_error`)
-/// \throws Io_error "<path>: <reason>" for a missing, unreadable or malformed file, an unknown
-///         extension, a file whose content does not match its extension, a mesh without faces,
-///         non-finite coordinates, out-of-range indices, faces of fewer than 3 vertices, and, with
-///         `options.repair == false`, anything that would need repair
+  std::size_t number_of_faces() const { return face_begin.size() - 1; }
+  void end_face() { face_begin.push_back(corners.size()); }
+  bool is_valid() const  // the checks the slow path reports: faces of >= 3 vertices, indices in range
+  {
+    for(std::size_t f = 0; f + 1 < face_begin.size(); ++f)
+      if(face_begin[f + 1] - face_begin[f] < 3)
+        return false;
+    for(std::size_t index : corners)
+      if(index >= points.size())
+        return false;
+    return !corners.empty();
+  }
+};
+
+inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+/// the non-blank lines of a text buffer with '#' comments stripped, one at a time.
+class Line_scanner {
+public:
+  Line_scanner(const char* begin, const char* end) : p_(begin), end_(end) {}
+  bool next_line(const char*& b, const char*& e)
+  {
+    while(p_ < end_) {
+      const char* newline = static_cast<const char*>(std::memchr(p_, '\n', std::size_t(end_ - p_)));
+      const char* line_end = newline ? newline : end_;
+      b = p_;
+      p_ = newline ? newline + 1 : end_;
+      const char* hash = static_cast<const char*>(std::memchr(b, '#', std::size_t(line_end - b)));
+      e = hash ? hash : line_end;
+      while(b < e && is_blank(*b))
+        ++b;
+      while(e > b && is_blank(e[-1]))
+        --e;
+      if(b < e)
+        return true;
+    }
+    return false;
+  }
+
+private:
+  const char* p_;
+  const char* end_;
+};
+
+/// the next blank-separated word of [b, e) as [word, b), or false at the end of the line.
+inline bool next_word(const char*& b, const char* e, const char*& word)
+{
+  while(b < e && is_blank(*b))
+    ++b;
+  if(b == e)
+    return false;
+  word = b;
+  while(b < e && !is_blank(*b))
+    ++b;
+  return true;
+}
+
+/// a finite number filling the whole word; from_chars is exact like strtod, so values equal CGAL's.
+inline bool next_finite_number(const char*& b, const char* e, double& x)
+{
+  const char* word = nullptr;
+  if(!next_word(b, e, word))
+    return false;
+  const auto [end, ec] = std::from_chars(word, b, x);
+  return ec == std::errc() && end == b && std::isfinite(x);
+}
+
+inline bool next_count(const char*& b, const char* e, std::size_t& n)
+{
+  const char* word = nullptr;
+  if(!next_word(b, e, word))
+    return false;
+  const auto [end, ec] = std::from_chars(word, b, n);
+  return ec == std::errc() && end == b;
+}
+
+template <class Point>
+bool next_point(const char*& b, const char* e, std::vector<Point>& points)
+{
+  double x = 0, y = 0, z = 0;
+  if(!next_finite_number(b, e, x) || !next_finite_number(b, e, y) || !next_finite_number(b, e, z))
+    return false;
+  points.emplace_back(x, y, z);
+  return true;
+}
+
+/// parses a plain ASCII OFF file in one pass; false for anything unusual (other OFF variants, colours,
+/// extra words, bad numbers), which the CGAL reader and the diagnosing scans then handle.
+template <class Point>
+bool parse_plain_off(const std::string& text, Flat_soup<Point>& soup)
+{
+  Line_scanner lines(text.data(), text.data() + text.size());
+  const char *b = nullptr, *e = nullptr, *word = nullptr;
+  if(!lines.next_line(b, e) || !next_word(b, e, word) || std::string(word, b) != "OFF")
+    return false;
+  if(b == e && !lines.next_line(b, e))
+    return false;
+  std::size_t nv = 0, nf = 0, ne = 0;
+  if(!next_count(b, e, nv) || !next_count(b, e, nf) || (!next_count(b, e, ne) && b != e) || next_word(b, e, word))
+    return false;
+  soup.points.reserve(nv);
+  soup.face_begin.reserve(nf + 1);
+  soup.corners.reserve(3 * nf);
+  for(std::size_t i = 0; i < nv; ++i)
+    if(!lines.next_line(b, e) || !next_point(b, e, soup.points) || next_word(b, e, word))
+      return false;
+  for(std::size_t f = 0; f < nf; ++f) {
+    std::size_t size = 0, index = 0;
+    if(!lines.next_line(b, e) || !next_count(b, e, size))
+      return false;
+    for(std::size_t j = 0; j < size; ++j) {
+      if(!next_count(b, e, index))
+        return false;
+      soup.corners.push_back(index);
+    }
+    if(next_word(b, e, word))
+      return false;
+    soup.end_face();
+  }
+  return soup.is_valid();
+}
+
+/// parses an OBJ file of 'v x y z' and 'f i[/t[/n]] ...' lines (positive indices) in one pass; false for
+/// anything else than normals, texture coordinates, groups, objects, materials and smoothing.
+template <class Point>
+bool parse_simple_obj(const std::string& text, Flat_soup<Point>& soup)
+{
+  Line_scanner lines(text.data(), text.data() + text.size());
+  const char *b = nullptr, *e = nullptr, *word = nullptr;
+  soup.points.reserve(text.size() / 80);
+  soup.corners.reserve(text.size() / 13);
+  while(lines.next_line(b, e)) {
+    next_word(b, e, word);
+    const std::size_t length = std::size_t(b - word);
+    if(length == 1 && *word == 'v') {
+      if(!next_point(b, e, soup.points) || next_word(b, e, word))
+        return false;
+    } else if(length == 1 && *word == 'f') {
+      while(next_word(b, e, word)) {
+        std::size_t index = 0;
+        const auto [end, ec] = std::from_chars(word, b, index);
+        if(ec != std::errc() || (end != b && *end != '/') || index == 0)
+          return false;
+        soup.corners.push_back(index - 1);
+      }
+      soup.end_face();
+    } else {
+      const std::string keyword(word, length);
+      if(keyword != "vn" && keyword != "vt" && keyword != "o" && keyword != "g" && keyword != "s" &&
+         keyword != "usemtl" && keyword != "mtllib")
+        return false;
+    }
+  }
+  return soup.is_valid();
+}
+
+/// parses a binary little-endian PLY file whose only elements are 'vertex' (scalar properties including
+/// float or double x, y, z) and 'face' (one integer list 'vertex_indices' or 'vertex_index'); false
+/// for anything else, which CGAL's reader then handles.
+template <class Point>
+bool parse_simple_binary_ply(const std::string& bytes, Flat_soup<Point>& soup)
+{
+  const std::uint16_t probe = 1;
+  unsigned char first_byte = 0;
+  std::memcpy(&first_byte, &probe, 1);
+  if(first_byte != 1)
+    return false;  // a big-endian host would need byte swapping
+  const std::size_t header_end = bytes.find("end_header");
+  if(header_end == std::string::npos)
+    return false;
+  std::size_t data = bytes.find('\n', header_end);
+  if(data == std::string::npos)
+    return false;
+  ++data;
+  const auto type_size = [](const std::string& type) -> int {
+    if(type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+    if(type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+    if(type == "int" || type == "uint" || type == "int32" || type == "uint32" || type == "float" || type == "float32") return 4;
+    if(type == "double" || type == "float64") return 8;
+    return 0;
+  };
+  std::istringstream header(bytes.substr(0, header_end));
+  std::string line, format;
+  std::size_t nv = 0, nf = 0, stride = 0;
+  int coordinate_offset[3] = {-1, -1, -1}, coordinate_size[3] = {0, 0, 0};
+  std::string count_type, index_type, element;
+  int elements = 0;
+  while(std::getline(header, line)) {
+    std::istringstream in(line);
+    std::vector<std::string> w{std::istream_iterator<std::string>(in), std::istream_iterator<std::string>()};
+    if(w.empty() || w[0] == "ply" || w[0] == "comment" || w[0] == "obj_info")
+      continue;
+    if(w[0] == "format") {
+      format = w.size() > 1 ? w[1] : "";
+    } else if(w[0] == "element" && w.size() == 3) {
+      element = w[1];
+      std::size_t n = 0;
+      const auto [end, ec] = std::from_chars(w[2].data(), w[2].data() + w[2].size(), n);
+      if(ec != std::errc() || end != w[2].data() + w[2].size())
+        return false;
+      if((elements == 0 && element == "vertex") || (elements == 1 && element == "face"))
+        (elements++ == 0 ? nv : nf) = n;
+      else
+        return false;
+    } else if(w[0] == "property" && element == "vertex" && w.size() == 3) {
+      const int size = type_size(w[1]);
+      if(size == 0)
+        return false;
+      for(int c = 0; c < 3; ++c)
+        if(w[2] == std::string(1, char('x' + c))) {
+          if(size < 4 || w[1].find("int") != std::string::npos)
+            return false;
+          coordinate_offset[c] = int(stride);
+          coordinate_size[c] = size;
+        }
+      stride += std::size_t(size);
+    } else if(w[0] == "property" && element == "face" && w.size() == 5 && w[1] == "list" && count_type.empty() &&
+              (w[4] == "vertex_indices" || w[4] == "vertex_index")) {
+      count_type = w[2];
+      index_type = w[3];
+      if(type_size(count_type) == 0 || type_size(index_type) == 0 || count_type.find("float") != std::string::npos ||
+         index_type.find("float") != std::string::npos || count_type == "double" || index_type == "double")
+        return false;
+    } else {
+      return false;
+    }
+  }
+  if(format != "binary_little_endian" || elements != 2 || count_type.empty() || coordinate_offset[0] < 0 ||
+     coordinate_offset[1] < 0 || coordinate_offset[2] < 0)
+    return false;
+  if(data + nv * stride > bytes.size())
+    return false;
+  const char* p = bytes.data() + data;
+  const char* const end = bytes.data() + bytes.size();
+  const auto read_real = [](const char* at, int size) {
+    if(size == 4) {
+      float x;
+      std::memcpy(&x, at, 4);
+      return double(x);
+    }
+    double x;
+    std::memcpy(&x, at, 8);
+    return x;
+  };
+  const auto read_integer = [](const char* at, const std::string& type, long long& value) {
+    if(type == "uchar" || type == "uint8") { std::uint8_t x; std::memcpy(&x, at, 1); value = x; }
+    else if(type == "char" || type == "int8") { std::int8_t x; std::memcpy(&x, at, 1); value = x; }
+    else if(type == "ushort" || type == "uint16") { std::uint16_t x; std::memcpy(&x, at, 2); value = x; }
+    else if(type == "short" || type == "int16") { std::int16_t x; std::memcpy(&x, at, 2); value = x; }
+    else if(type == "uint" || type == "uint32") { std::uint32_t x; std::memcpy(&x, at, 4); value = x; }
+    else { std::int32_t x; std::memcpy(&x, at, 4); value = x; }
+  };
+  soup.points.reserve(nv);
+  for(std::size_t i = 0; i < nv; ++i, p += stride) {
+    const double x = read_real(p + coordinate_offset[0], coordinate_size[0]);
+    const double y = read_real(p + coordinate_offset[1], coordinate_size[1]);
+    const double z = read_real(p + coordinate_offset[2], coordinate_size[2]);
+    if(!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+      return false;
+    soup.points.emplace_back(x, y, z);
+  }
+  const std::size_t count_size = std::size_t(type_size(count_type)), index_size = std::size_t(type_size(index_type));
+  const bool int32_triangles = count_size == 1 && (index_type == "int" || index_type == "int32");
+  soup.face_begin.reserve(nf + 1);
+  soup.corners.reserve(3 * nf);
+  for(std::size_t f = 0; f < nf; ++f) {
+    if(std::size_t(end - p) < count_size)
+      return false;
+    long long size = 0;
+    read_integer(p, count_type, size);
+    p += count_size;
+    if(size < 0 || std::size_t(end - p) < std::size_t(size) * index_size)
+      return false;
+    for(long long j = 0; j < size; ++j, p += index_size) {
+      long long index = 0;
+      if(int32_triangles) {
+        std::int32_t x;
+        std::memcpy(&x, p, 4);
+        index = x;
+      } else {
+        read_integer(p, index_type, index);
+      }
+      if(index < 0)
+        return false;
+      soup.corners.push_back(std::size_t(index));
+    }
+    soup.end_face();
+  }
+  return soup.is_valid();
+}
+
+/// whether a soup needs none of the repairs of `read_triangle_mesh()`, checked in linear time: all
+/// faces are triangles of 3 distinct vertices, no two points are equal (hash), every point is used,
+/// no directed edge occurs twice (so every edge has at most two faces, consistently oriented), no
+/// two faces share their vertex set, and the faces around every vertex form a single fan.
+template <class Point>
+bool is_clean_triangle_soup(const Flat_soup<Point>& soup)
+{
+  const std::size_t nv = soup.points.size(), nf = soup.number_of_faces();
+  if(soup.corners.size() != 3 * nf)
+    return false;
+  for(std::size_t f = 0; f < nf; ++f) {
+    const std::size_t* t = &soup.corners[3 * f];
+    if(t[0] == t[1] || t[1] == t[2] || t[2] == t[0])
+      return false;
+  }
+  {
+    // open addressing on the coordinates; +0.0 makes -0 and 0 hash alike, as they compare equal
+    std::size_t capacity = 16;
+    while(capacity < 2 * nv)
+      capacity *= 2;
+    std::vector<std::size_t> slots(capacity, std::size_t(-1));
+    const auto hash_of = [](const Point& p) {
+      std::uint64_t h = 0x9e3779b97f4a7c15ull;
+      for(int c = 0; c < 3; ++c) {
+        const double x = CGAL::to_double(p[c]) + 0.0;
+        std::uint64_t bits;
+        std::memcpy(&bits, &x, 8);
+        h = (h ^ bits) * 0xff51afd7ed558ccdull;
+        h ^= h >> 32;
+      }
+      return h;
+    };
+    for(std::size_t i = 0; i < nv; ++i) {
+      std::size_t slot = std::size_t(hash_of(soup.points[i])) & (capacity - 1);
+      while(slots[slot] != std::size_t(-1)) {
+        if(soup.points[slots[slot]] == soup.points[i])
+          return false;
+        slot = (slot + 1) & (capacity - 1);
+      }
+      slots[slot] = i;
+    }
+  }
+  // per vertex v, its faces (v, next, previous) as outgoing edges v -> next
+  std::vector<std::size_t> begin(nv + 1, 0);
+  for(std::size_t v : soup.corners)
+    ++begin[v + 1];
+  for(std::size_t v = 0; v < nv; ++v) {
+    if(begin[v + 1] == 0)
+      return false;  // isolated
+    begin[v + 1] += begin[v];
+  }
+  std::vector<std::size_t> next_of(soup.corners.size()), previous_of(soup.corners.size());
+  {
+    std::vector<std::size_t> fill(begin.begin(), begin.end() - 1);
+    for(std::size_t f = 0; f < nf; ++f) {
+      const std::size_t* t = &soup.corners[3 * f];
+      for(int c = 0; c < 3; ++c) {
+        const std::size_t k = fill[t[c]]++;
+        next_of[k] = t[(c + 1) % 3];
+        previous_of[k] = t[(c + 2) % 3];
+      }
+    }
+  }
+  const auto find_edge = [&](std::size_t from, std::size_t to) {
+    for(std::size_t k = begin[from]; k < begin[from + 1]; ++k)
+      if(next_of[k] == to)
+        return k;
+    return std::size_t(-1);
+  };
+  for(std::size_t v = 0; v < nv; ++v) {
+    const std::size_t b = begin[v], e = begin[v + 1];
+    for(std::size_t k = b; k < e; ++k) {
+      for(std::size_t l = k + 1; l < e; ++l)
+        if(next_of[l] == next_of[k])
+          return false;  // directed edge twice: non-manifold edge or inconsistent orientation
+      const std::size_t opposite = find_edge(next_of[k], v);
+      if(opposite != std::size_t(-1) && previous_of[opposite] == previous_of[k])
+        return false;  // the same triangle twice, oppositely oriented
+    }
+    // the fan: face (v, n, p) is followed by the face whose next is p; one walk must visit all faces
+    std::size_t start = b;
+    for(std::size_t k = b; k < e; ++k) {
+      bool has_predecessor = false;
+      for(std::size_t l = b; l < e && !has_predecessor; ++l)
+        has_predecessor = previous_of[l] == next_of[k];
+      if(!has_predecessor) {
+        start = k;
+        break;
+      }
+    }
+    std::size_t visited = 1;
+    for(std::size_t k = start;;) {
+      std::size_t following = std::size_t(-1);
+      for(std::size_t l = b; l < e; ++l)
+        if(next_of[l] == previous_of[k]) {
+          following = l;
+          break;
+        }
+      if(following == std::size_t(-1) || following == start)
+        break;
+      ++visited;
+      k = following;
+      if(visited > e - b)
+        break;
+    }
+    if(visited != e - b)
+      return false;  // several fans: a non-manifold vertex
+  }
+  return true;
+}
+
+/// builds `mesh` (empty) from a soup that passed `is_clean_triangle_soup()`, linking halfedges directly:
+/// `PMP::polygon_soup_to_polygon_mesh` calls `Euler::add_face`, which searches every vertex's
+/// halfedges and allocates per face, and was the largest cost of reading a clean file. Vertices and
+/// faces are created in soup order.
+template <class TriangleMesh, class Point>
+void build_clean_triangle_mesh(const Flat_soup<Point>& soup, TriangleMesh& mesh)
+{
+  using GT = boost::graph_traits<TriangleMesh>;
+  using vertex_descriptor = typename GT::vertex_descriptor;
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
+  using face_descriptor = typename GT::face_descriptor;
+  const std::size_t nv = soup.points.size(), nf = soup.number_of_faces(), nc = soup.corners.size();
+  const std::vector<std::size_t>& corners = soup.corners;
+
+  // out-edges per vertex: corner k of face f is the halfedge corners[k] -> corners[next(k)]
+  const auto next_corner = [](std::size_t k) { return k % 3 == 2 ? k - 2 : k + 1; };
+  std::vector<std::size_t> begin(nv + 1, 0), out(nc);
+  for(std::size_t v : corners)
+    ++begin[v + 1];
+  for(std::size_t v = 0; v < nv; ++v)
+    begin[v + 1] += begin[v];
+  {
+    std::vector<std::size_t> fill(begin.begin(), begin.end() - 1);
+    for(std::size_t k = 0; k < nc; ++k)
+      out[fill[corners[k]]++] = k;
+  }
+  const auto twin_corner = [&](std::size_t k) {
+    const std::size_t from = corners[next_corner(k)], to = corners[k];
+    for(std::size_t i = begin[from]; i < begin[from + 1]; ++i)
+      if(corners[next_corner(out[i])] == to)
+        return out[i];
+    return std::size_t(-1);
+  };
+
+  reserve(mesh, static_cast<typename GT::vertices_size_type>(nv), static_cast<typename GT::edges_size_type>(nc / 2 + nv),
+          static_cast<typename GT::faces_size_type>(nf));
+  auto vpm = get(CGAL::vertex_point, mesh);
+  std::vector<vertex_descriptor> vertex_of(nv);
+  for(std::size_t v = 0; v < nv; ++v) {
+    vertex_of[v] = add_vertex(mesh);
+    put(vpm, vertex_of[v], soup.points[v]);
+  }
+  std::vector<face_descriptor> face_of(nf);
+  for(std::size_t f = 0; f < nf; ++f)
+    face_of[f] = add_face(mesh);
+
+  std::vector<halfedge_descriptor> halfedge_of(nc, GT::null_halfedge());
+  std::vector<std::size_t> twin_of(nc);
+  for(std::size_t k = 0; k < nc; ++k) {
+    twin_of[k] = twin_corner(k);
+    if(halfedge_of[k] != GT::null_halfedge())
+      continue;
+    halfedge_of[k] = halfedge(add_edge(mesh), mesh);
+    if(twin_of[k] != std::size_t(-1))
+      halfedge_of[twin_of[k]] = opposite(halfedge_of[k], mesh);
+  }
+  // a border halfedge leaves the vertex where an unpaired face halfedge arrives; every vertex of a
+  // clean soup has at most one (a single fan)
+  std::vector<halfedge_descriptor> border_leaving(nv, GT::null_halfedge());
+  for(std::size_t k = 0; k < nc; ++k) {
+    const halfedge_descriptor h = halfedge_of[k];
+    const std::size_t to = corners[next_corner(k)];
+    set_target(h, vertex_of[to], mesh);
+    set_face(h, face_of[k / 3], mesh);
+    set_next(h, halfedge_of[next_corner(k)], mesh);
+    set_halfedge(vertex_of[to], h, mesh);
+    if(k % 3 == 0)
+      set_halfedge(face_of[k / 3], h, mesh);
+    if(twin_of[k] == std::size_t(-1))
+      border_leaving[to] = opposite(h, mesh);
+  }
+  for(std::size_t k = 0; k < nc; ++k) {
+    if(twin_of[k] != std::size_t(-1))
+      continue;
+    const halfedge_descriptor border = opposite(halfedge_of[k], mesh);
+    const std::size_t from = corners[k];
+    set_target(border, vertex_of[from], mesh);
+    set_face(border, GT::null_face(), mesh);
+    set_next(border, border_leaving[from], mesh);
+    set_halfedge(vertex_of[from], border, mesh);  // a border vertex points at its incoming border halfedge
+  }
+}
+
 template <class TriangleMesh>
-Read_report read_triangle_mesh(const std::filesystem::path& path, TriangleMesh& mesh, const Read_options& options = {})
+std::size_t count_degenerate_faces(const TriangleMesh& tm)
+{
+  std::size_t n = 0;
+  for(auto f : faces(tm))
+    if(CGAL::Polygon_mesh_processing::is_degenerate_triangle_face(f, tm))
+      ++n;
+  return n;
+}
+
+/// runs the steps of `PMP::repair_polygon_soup` one by one with counts, orients the soup, builds the
+/// mesh, triangulates and cuts non-manifold vertices, fills `report`'s repair counts, warnings and
+/// index maps, and copies the result into the empty `mesh`; `fail` throws.
+template <class TriangleMesh, class Point, class Fail>
+void repair_soup_into_mesh(std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons,
+                           TriangleMesh& mesh, const Read_options& options, Read_report& report, const Fail& fail)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
-  namespace fs = std::filesystem;
-  using Vertex_point_map = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type;
-  using Point = typename boost::property_traits<Vertex_point_map>::value_type;
   using Traits = typename CGAL::Kernel_traits<Point>::Kernel;
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
   using Polygon = std::vector<std::size_t>;
-
-  Read_report report;
-  report.file = path.string();
-  const auto fail = [&](const std::string& what) { throw Io_error(report.file + ": " + what); };
-
-  if(!CGAL::is_empty(mesh))
-    fail("read_triangle_mesh needs an empty target mesh (CGAL readers append to existing content)");
-
-  // ---- the file itself ----
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if(!fs::exists(status))
-    fail("no such file");
-  if(fs::is_directory(status))
-    fail("is a directory, not a mesh file");
-  if(!fs::is_regular_file(status))
-    fail("is not a regular file");
-  std::string extension = path.extension().string();
-  if(extension.empty())
-    fail(std::string("has no file extension; accepted: ") + internal::accepted_mesh_extensions());
-  report.format = internal::lower_case(extension.substr(1));
-  if(!internal::is_accepted_mesh_format(report.format))
-    fail("unknown mesh extension '" + extension + "'; accepted: " + internal::accepted_mesh_extensions());
-  {
-    std::ifstream probe(path, std::ios::binary);
-    if(!probe)
-      fail("cannot be opened for reading (permission denied?)");
-  }
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if(ec)
-    fail("cannot determine the file size: " + ec.message());
-  if(size == 0)
-    fail("the file is empty (0 bytes)");
-  const std::string sniffed = internal::sniff_mesh_format(internal::read_file_head(path, 1024), size);
-  if(auto mismatch = internal::content_mismatch(report.format, sniffed, size))
-    fail(*mismatch);
-
-  // ---- the polygon soup ----
-  std::vector<Point> points;
-  std::vector<Polygon> polygons;
-  bool read_ok = false;
-  std::string cgal_said;
-  {
-    internal::Captured_cerr quiet;
-    read_ok = CGAL::IO::read_polygon_soup(path.string(), points, polygons);
-    cgal_said = quiet.first_line();
-  }
-  if(!read_ok) {
-    std::optional<std::string> problem;
-    if(report.format == "off")
-      problem = internal::find_off_problem(internal::read_whole_file(path));
-    else if(report.format == "obj")
-      problem = internal::find_obj_problem(internal::read_whole_file(path));
-    else if(report.format == "ply" || (report.format == "stl" && sniffed == "ASCII STL"))
-      problem = internal::find_non_finite_number(internal::read_whole_file(path), report.format);
-    if(problem)
-      fail(*problem);
-    fail("CGAL's " + internal::format_name(report.format) + " reader rejected the file (malformed or truncated?)" +
-         (cgal_said.empty() ? std::string() : ": " + cgal_said));
-  }
-  report.file_vertices = points.size();
-  report.file_faces = polygons.size();
-  if(polygons.empty())
-    fail("contains no faces (" + internal::plural(points.size(), "vertex", "vertices") +
-         ", 0 faces); a surface mesh is needed");
-  for(std::size_t i = 0; i < points.size(); ++i) {
-    const Point& p = points[i];
-    for(int c = 0; c < 3; ++c) {
-      const double x = CGAL::to_double(p[c]);
-      if(!std::isfinite(x))
-        fail("vertex " + std::to_string(i) + " has " + internal::non_finite_word(x) + " coordinate");
-    }
-  }
-  for(std::size_t f = 0; f < polygons.size(); ++f) {
-    if(polygons[f].size() < 3)
-      fail("face " + std::to_string(f) + " has only " + std::to_string(polygons[f].size()) +
-           " vertices; a face needs at least 3");
-    for(std::size_t index : polygons[f])
-      if(index >= points.size())
-        fail("face " + std::to_string(f) + " refers to vertex " + std::to_string(index) +
-             ", out of range: the file has " + internal::plural(points.size(), "vertex", "vertices") + " (0-based)");
-  }
 
   // ---- soup repair, step by step (what PMP::repair_polygon_soup does, with counts) ----
   const Traits traits;
@@ -735,9 +1143,9 @@ Read_report read_triangle_mesh(const std::filesystem::path& path, TriangleMesh& 
   if(polygons.empty())
     fail("no faces left after removing collapsed and duplicate faces");
 
-  internal::Orientation_counts orientation;
+  Orientation_counts orientation;
   {
-    internal::Counting_orientation_visitor visitor;
+    Counting_orientation_visitor visitor;
     visitor.counts = &orientation;
     PMP::orient_polygon_soup(points, polygons, CGAL::parameters::visitor(visitor));
   }
@@ -771,7 +1179,7 @@ Read_report read_triangle_mesh(const std::filesystem::path& path, TriangleMesh& 
     const std::size_t faces_before = num_faces(work);
     report.faces_triangulated = polygons_to_split.size();
     if(!PMP::triangulate_faces(work))
-      fail("could not triangulate its " + internal::plural(polygons_to_split.size(), "non-triangular face"));
+      fail("could not triangulate its " + plural(polygons_to_split.size(), "non-triangular face"));
     report.triangles_added = num_faces(work) - faces_before;
   }
 
@@ -806,35 +1214,35 @@ Read_report read_triangle_mesh(const std::filesystem::path& path, TriangleMesh& 
   // ---- warnings, strict mode ----
   auto& w = report.warnings;
   if(report.points_merged)
-    w.push_back("merged " + internal::plural(report.points_merged, "duplicate point"));
+    w.push_back("merged " + plural(report.points_merged, "duplicate point"));
   if(report.faces_simplified)
-    w.push_back("removed repeated consecutive points from " + internal::plural(report.faces_simplified, "face"));
+    w.push_back("removed repeated consecutive points from " + plural(report.faces_simplified, "face"));
   if(report.faces_collapsed)
-    w.push_back("removed " + internal::plural(report.faces_collapsed, "face") +
+    w.push_back("removed " + plural(report.faces_collapsed, "face") +
                 " with fewer than 3 distinct vertices");
   if(report.pinched_faces_split)
-    w.push_back("split pinched faces into " + internal::plural(report.pinched_faces_split, "extra face"));
+    w.push_back("split pinched faces into " + plural(report.pinched_faces_split, "extra face"));
   if(report.duplicate_faces_removed)
-    w.push_back("removed " + internal::plural(report.duplicate_faces_removed, "duplicate face"));
+    w.push_back("removed " + plural(report.duplicate_faces_removed, "duplicate face"));
   if(report.isolated_vertices_removed)
-    w.push_back("removed " + internal::plural(report.isolated_vertices_removed, "isolated vertex", "isolated vertices"));
+    w.push_back("removed " + plural(report.isolated_vertices_removed, "isolated vertex", "isolated vertices"));
   if(report.faces_reoriented)
-    w.push_back("re-oriented " + internal::plural(report.faces_reoriented, "face") +
+    w.push_back("re-oriented " + plural(report.faces_reoriented, "face") +
                 " to agree with their neighbours");
   if(report.non_manifold_edges)
-    w.push_back("cut " + internal::plural(report.non_manifold_edges, "non-manifold edge") +
+    w.push_back("cut " + plural(report.non_manifold_edges, "non-manifold edge") +
                 " (shared by more than 2 faces)");
   if(report.non_manifold_vertices)
-    w.push_back("found " + internal::plural(report.non_manifold_vertices, "non-manifold vertex", "non-manifold vertices") +
+    w.push_back("found " + plural(report.non_manifold_vertices, "non-manifold vertex", "non-manifold vertices") +
                 (orientation.non_manifold_vertices
                      ? " (first: file vertex " + std::to_string(origin[orientation.first_non_manifold_vertex]) + ")"
                      : std::string()));
   if(report.vertices_duplicated)
-    w.push_back("duplicated " + internal::plural(report.vertices_duplicated, "vertex", "vertices") +
+    w.push_back("duplicated " + plural(report.vertices_duplicated, "vertex", "vertices") +
                 " to make the mesh manifold");
   if(report.faces_triangulated)
-    w.push_back("triangulated " + internal::plural(report.faces_triangulated, "polygon") + " into " +
-                internal::plural(report.faces_triangulated + report.triangles_added, "triangle"));
+    w.push_back("triangulated " + plural(report.faces_triangulated, "polygon") + " into " +
+                plural(report.faces_triangulated + report.triangles_added, "triangle"));
   if(!options.repair && report.number_of_repairs() > 0) {
     std::string reasons;
     for(const std::string& warning : w)
@@ -842,7 +1250,7 @@ Read_report read_triangle_mesh(const std::filesystem::path& path, TriangleMesh& 
     fail("needs repair, which strict reading (repair disabled) does not do: would have " + reasons);
   }
   if(report.degenerate_faces_removed)
-    w.push_back("removed " + internal::plural(report.degenerate_faces_removed, "degenerate face") +
+    w.push_back("removed " + plural(report.degenerate_faces_removed, "degenerate face") +
                 " (collapsed or flipped away)");
 
   // ---- copy into `mesh` in vertex order, which also compacts removed elements ----
@@ -875,13 +1283,177 @@ Read_report read_triangle_mesh(const std::filesystem::path& path, TriangleMesh& 
     if(report.file_to_mesh[j] == Read_report::no_vertex && representative[j] != j)
       report.file_to_mesh[j] = report.file_to_mesh[representative[j]];
 
+}
+
+} // namespace internal
+
+/// \ingroup HF_io
+/// reads a triangle mesh from an OFF, OBJ, PLY (ASCII or binary), STL (ASCII or binary) or GOCAD
+/// TSurf file into the empty `mesh`, repairing it as CGAL's soup repair does and reporting every
+/// change.
+///
+/// Pipeline (Facts §4, GUIDE §7): `CGAL::IO::read_polygon_soup` -> checks (finite coordinates,
+/// indices in range, faces of >= 3 vertices) -> the steps of `PMP::repair_polygon_soup` one by one
+/// (merge duplicate points, simplify and split pinched polygons, drop collapsed and duplicate
+/// faces) -> drop isolated points -> `PMP::orient_polygon_soup` (re-orients, cuts non-manifold
+/// edges and vertices) -> `PMP::polygon_soup_to_polygon_mesh` -> `PMP::triangulate_faces` ->
+/// optional `PMP::remove_degenerate_faces` -> `PMP::duplicate_non_manifold_vertices` ->
+/// `PMP::remove_isolated_vertices`. The mesh is filled only at the end, so on an exception it
+/// stays empty.
+///
+/// Vertex order: when no point is merged or removed, mesh vertex i is file vertex i. Otherwise the
+/// kept vertices keep their relative file order (isolated points are removed without CGAL's
+/// swap-with-last) and copies made by non-manifold repair come last; `Read_report::mesh_to_file`
+/// and `file_to_mesh` translate indices either way.
+///
+/// \tparam TriangleMesh a model of `MutableFaceGraph` with an internal `vertex_point` map whose
+///         point type has a CGAL kernel (e.g. `CGAL::Surface_mesh<K::Point_3>`)
+/// \param path the file; the format is chosen by its extension, case-insensitively
+/// \param mesh the output; \pre empty (checked: CGAL readers would append; throws `Io_error`)
+/// \throws Io_error "<path>: <reason>" for a missing, unreadable or malformed file, an unknown
+///         extension, a file whose content does not match its extension, a mesh without faces,
+///         non-finite coordinates, out-of-range indices, faces of fewer than 3 vertices, and, with
+///         `options.repair == false`, anything that would need repair
+template <class TriangleMesh>
+Read_report read_triangle_mesh(const std::filesystem::path& path, TriangleMesh& mesh, const Read_options& options = {})
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  namespace fs = std::filesystem;
+  using Vertex_point_map = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type;
+  using Point = typename boost::property_traits<Vertex_point_map>::value_type;
+  using Traits = typename CGAL::Kernel_traits<Point>::Kernel;
+  using Polygon = std::vector<std::size_t>;
+
+  Read_report report;
+  report.file = path.string();
+  const auto fail = [&](const std::string& what) { throw Io_error(report.file + ": " + what); };
+
+  if(!CGAL::is_empty(mesh))
+    fail("read_triangle_mesh needs an empty target mesh (CGAL readers append to existing content)");
+
+  // ---- the file itself ----
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if(!fs::exists(status))
+    fail("no such file");
+  if(fs::is_directory(status))
+    fail("is a directory, not a mesh file");
+  if(!fs::is_regular_file(status))
+    fail("is not a regular file");
+  std::string extension = path.extension().string();
+  if(extension.empty())
+    fail(std::string("has no file extension; accepted: ") + internal::accepted_mesh_extensions());
+  report.format = internal::lower_case(extension.substr(1));
+  if(!internal::is_accepted_mesh_format(report.format))
+    fail("unknown mesh extension '" + extension + "'; accepted: " + internal::accepted_mesh_extensions());
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if(!probe)
+      fail("cannot be opened for reading (permission denied?)");
+  }
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if(ec)
+    fail("cannot determine the file size: " + ec.message());
+  if(size == 0)
+    fail("the file is empty (0 bytes)");
+  const std::string sniffed = internal::sniff_mesh_format(internal::read_file_head(path, 1024), size);
+  if(auto mismatch = internal::content_mismatch(report.format, sniffed, size))
+    fail(*mismatch);
+
+  // ---- the polygon soup: one pass of our own for plain OFF, OBJ and binary PLY, else CGAL's reader ----
+  std::vector<Point> points;
+  std::vector<Polygon> polygons;
+  internal::Flat_soup<Point> flat;
+  bool parsed = false;
+  if(report.format == "off" || report.format == "obj" || report.format == "ply") {
+    const std::string content = internal::read_whole_file(path);
+    parsed = report.format == "off"   ? internal::parse_plain_off(content, flat)
+             : report.format == "obj" ? internal::parse_simple_obj(content, flat)
+                                      : internal::parse_simple_binary_ply(content, flat);
+  }
+  if(parsed) {
+    report.file_vertices = flat.points.size();
+    report.file_faces = flat.number_of_faces();
+    const auto has_degenerate_triangle = [&] {
+      const Traits traits;
+      for(std::size_t f = 0; f < report.file_faces; ++f) {
+        const std::size_t* t = &flat.corners[3 * f];
+        if(traits.collinear_3_object()(flat.points[t[0]], flat.points[t[1]], flat.points[t[2]]))
+          return true;
+      }
+      return false;
+    };
+    if(internal::is_clean_triangle_soup(flat) && !(options.remove_degenerate_faces && has_degenerate_triangle())) {
+      // nothing to repair: build the mesh straight from the soup, in file order
+      internal::build_clean_triangle_mesh(flat, mesh);
+      report.mesh_to_file.resize(report.file_vertices);
+      for(std::size_t i = 0; i < report.file_vertices; ++i)
+        report.mesh_to_file[i] = static_cast<std::int64_t>(i);
+      report.file_to_mesh = report.mesh_to_file;
+    } else {
+      points = std::move(flat.points);
+      polygons.resize(report.file_faces);
+      for(std::size_t f = 0; f < polygons.size(); ++f)
+        polygons[f].assign(flat.corners.begin() + std::ptrdiff_t(flat.face_begin[f]),
+                           flat.corners.begin() + std::ptrdiff_t(flat.face_begin[f + 1]));
+      flat = {};
+      internal::repair_soup_into_mesh(points, polygons, mesh, options, report, fail);
+    }
+  } else {
+    bool read_ok = false;
+    std::string cgal_said;
+    {
+      internal::Captured_cerr quiet;
+      read_ok = CGAL::IO::read_polygon_soup(path.string(), points, polygons);
+      cgal_said = quiet.first_line();
+    }
+    if(!read_ok) {
+      std::optional<std::string> problem;
+      if(report.format == "off")
+        problem = internal::find_off_problem(internal::read_whole_file(path));
+      else if(report.format == "obj")
+        problem = internal::find_obj_problem(internal::read_whole_file(path));
+      else if(report.format == "ply" || (report.format == "stl" && sniffed == "ASCII STL"))
+        problem = internal::find_non_finite_number(internal::read_whole_file(path), report.format);
+      if(problem)
+        fail(*problem);
+      fail("CGAL's " + internal::format_name(report.format) + " reader rejected the file (malformed or truncated?)" +
+           (cgal_said.empty() ? std::string() : ": " + cgal_said));
+    }
+    report.file_vertices = points.size();
+    report.file_faces = polygons.size();
+    if(polygons.empty())
+      fail("contains no faces (" + internal::plural(points.size(), "vertex", "vertices") +
+           ", 0 faces); a surface mesh is needed");
+    for(std::size_t i = 0; i < points.size(); ++i) {
+      const Point& p = points[i];
+      for(int c = 0; c < 3; ++c) {
+        const double x = CGAL::to_double(p[c]);
+        if(!std::isfinite(x))
+          fail("vertex " + std::to_string(i) + " has " + internal::non_finite_word(x) + " coordinate");
+      }
+    }
+    for(std::size_t f = 0; f < polygons.size(); ++f) {
+      if(polygons[f].size() < 3)
+        fail("face " + std::to_string(f) + " has only " + std::to_string(polygons[f].size()) +
+             " vertices; a face needs at least 3");
+      for(std::size_t index : polygons[f])
+        if(index >= points.size())
+          fail("face " + std::to_string(f) + " refers to vertex " + std::to_string(index) +
+               ", out of range: the file has " + internal::plural(points.size(), "vertex", "vertices") + " (0-based)");
+    }
+
+    internal::repair_soup_into_mesh(points, polygons, mesh, options, report, fail);
+  }
+
   // ---- diagnostics ----
   report.n_vertices = static_cast<std::size_t>(vertices(mesh).size());
   report.n_faces = static_cast<std::size_t>(faces(mesh).size());
-  report.degenerate_faces = count_degenerate_faces(mesh);
+  report.degenerate_faces = internal::count_degenerate_faces(mesh);
   if(report.degenerate_faces)
-    w.push_back((options.remove_degenerate_faces ? "could not remove " : "kept ") +
-                internal::plural(report.degenerate_faces, "zero-area face") + " (estimators flag their vertices)");
+    report.warnings.push_back((options.remove_degenerate_faces ? "could not remove " : "kept ") +
+                              internal::plural(report.degenerate_faces, "zero-area face") +
+                              " (estimators flag their vertices)");
   internal::measure_mesh_topology(mesh, report);
   return report;
 }
