@@ -1,6 +1,7 @@
 // End-to-end runs of the `head_features` tool: outputs exist, parse back and have the right
 // counts; bad input exits 2 with one line on stderr; usage errors exit 1; inputs are never
 // overwritten.
+#include "support/cli_runner.h"
 #include <CGAL_Head_features/Estimator_registry.h>
 
 #include <CGAL/Surface_mesh/IO/PLY.h>
@@ -18,40 +19,16 @@ namespace HF = CGAL_Head_features;
 
 namespace {
 
-struct Cli_run {
-  int exit_code = -1;
-  std::string out, err;
-};
+using hf_test::Cli_run;
+using hf_test::read_text;
 
 fs::path scratch()
 {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("hf_cli_test_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
+  static const fs::path dir = hf_test::fresh_scratch_directory("hf_cli_test");
   return dir;
 }
 
-std::string read_text(const fs::path& p)
-{
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Cli_run run(const std::string& arguments)
-{
-  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  const std::string command = std::string(HF_CLI_PATH) + " " + arguments + " > " + out.string() + " 2> " + err.string() + " < /dev/null";
-  const int status = std::system(command.c_str());
-  Cli_run r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_text(out);
-  r.err = read_text(err);
-  return r;
-}
+Cli_run run(const std::string& arguments) { return hf_test::run_head_features(arguments, scratch()); }
 
 std::size_t line_count(const std::string& text)
 {

@@ -3,6 +3,7 @@
 // thresholded exactly at its own average, the lips truncation follows truncate_top_percent's
 // formula, the JSON configuration round-trips and rejects unknown keys, and the `features` and
 // `landmarks` subcommands write files that parse back with matching counts.
+#include "support/cli_runner.h"
 #include "head_config.h"
 #include "head_features_step.h"
 #include "head_pipeline.h"
@@ -33,15 +34,10 @@ using HF::Mesh;
 
 namespace {
 
-fs::path sample_head() { return fs::path(HF_SAMPLES_DIR) / "mannequin-devil.off"; }
+using hf_test::Cli_run;
+using hf_test::read_text;
 
-std::string read_text(const fs::path& p)
-{
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path sample_head() { return fs::path(HF_SAMPLES_DIR) / "mannequin-devil.off"; }
 
 // the areas of the devil once per executable: the pipeline without its own feature step
 struct Devil {
@@ -73,34 +69,13 @@ const HF::Area_feature_step_result& devil_features()
   if(!fs::exists(sample_head())) GTEST_SKIP() << "sample head missing: run ./setup.sh samples";                 \
   ASSERT_TRUE(devil().pipeline.frame.found) << devil().pipeline.frame.reason
 
-struct Cli_run {
-  int exit_code = -1;
-  std::string out, err;
-};
-
 fs::path scratch()
 {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("hf_area_features_test_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }();
+  static const fs::path dir = hf_test::fresh_scratch_directory("hf_area_features_test");
   return dir;
 }
 
-Cli_run run_cli(const std::string& arguments)
-{
-  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  const std::string command =
-      std::string(HF_CLI_PATH) + " " + arguments + " > " + out.string() + " 2> " + err.string() + " < /dev/null";
-  const int status = std::system(command.c_str());
-  Cli_run r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_text(out);
-  r.err = read_text(err);
-  return r;
-}
+Cli_run run_cli(const std::string& arguments) { return hf_test::run_head_features(arguments, scratch()); }
 
 std::size_t line_count(const std::string& text) { return std::size_t(std::count(text.begin(), text.end(), '\n')); }
 

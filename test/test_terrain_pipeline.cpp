@@ -1,6 +1,7 @@
 // The terrain pipeline end to end: `head_features terrain` on the b9 sample and on a synthetic
 // Gaussian hill written as XYZ (outputs exist and parse back, counts agree, heights and the mean
 // curvature match the analytic surface), bad input, and the smoothing study of seed 001.
+#include "support/cli_runner.h"
 #include <CGAL_Head_features/Estimator_registry.h>
 #include <CGAL_Head_features/head/landmarks.h>
 #include <CGAL_Head_features/study/analytic_surfaces.h>
@@ -26,42 +27,16 @@ namespace HF = CGAL_Head_features;
 
 namespace {
 
-struct Cli_run {
-  int exit_code = -1;
-  std::string out, err;
-};
+using hf_test::Cli_run;
+using hf_test::read_text;
 
 fs::path scratch()
 {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("hf_terrain_test_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }();
+  static const fs::path dir = hf_test::fresh_scratch_directory("hf_terrain_test");
   return dir;
 }
 
-std::string read_text(const fs::path& p)
-{
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Cli_run run(const std::string& arguments)
-{
-  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  const std::string command =
-    std::string(HF_CLI_PATH) + " " + arguments + " > " + out.string() + " 2> " + err.string() + " < /dev/null";
-  const int status = std::system(command.c_str());
-  Cli_run r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_text(out);
-  r.err = read_text(err);
-  return r;
-}
+Cli_run run(const std::string& arguments) { return hf_test::run_head_features(arguments, scratch()); }
 
 double number(const HF::Json_value& object, const std::string& key)
 {
