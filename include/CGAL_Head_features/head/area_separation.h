@@ -136,6 +136,32 @@ inline std::size_t deepest_valley(const Front_profile& p)
   return vertex;
 }
 
+/// the indices of the vertices labelled `area`.
+inline std::vector<std::size_t> vertices_of_area(const std::vector<std::int32_t>& areas, int area)
+{
+  std::vector<std::size_t> members;
+  for(std::size_t i = 0; i < areas.size(); ++i)
+    if(areas[i] == area) members.push_back(i);
+  return members;
+}
+
+/// the `members` whose `value` is at least `factor` times the members' mean value (NaN values
+/// take no part); the seed's per-area "average of the evaluations" threshold.
+inline std::vector<std::size_t> members_at_least_mean(const std::vector<std::size_t>& members, const std::vector<double>& value,
+                                                      double factor = 1)
+{
+  double sum = 0;
+  std::size_t count = 0;
+  for(std::size_t i : members)
+    if(std::isfinite(value[i])) sum += value[i], ++count;
+  std::vector<std::size_t> selected;
+  if(!count) return selected;
+  const double threshold = factor * sum / double(count);
+  for(std::size_t i : members)
+    if(std::isfinite(value[i]) && value[i] >= threshold) selected.push_back(i);
+  return selected;
+}
+
 } // namespace internal
 
 /// \ingroup HF_head

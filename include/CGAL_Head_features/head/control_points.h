@@ -325,23 +325,9 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
   add_profile("chin", profile.chin, problem_about("chin"));
 
   // the feature vertices of an area, then the one maximising `score` among them
-  auto area_members = [&](int area) {
-    std::vector<std::size_t> members;
-    for(std::size_t i = 0; i < n; ++i)
-      if(areas[i] == area) members.push_back(i);
-    return members;
-  };
+  auto area_members = [&](int area) { return internal::vertices_of_area(areas, area); };
   auto features_of = [&](const std::vector<std::size_t>& members) {
-    double sum = 0;
-    std::size_t count = 0;
-    for(std::size_t i : members)
-      if(std::isfinite(abs_mean_curvature[i])) sum += abs_mean_curvature[i], ++count;
-    std::vector<std::size_t> features;
-    if(!count) return features;
-    const double threshold = options.feature_factor * sum / double(count);
-    for(std::size_t i : members)
-      if(std::isfinite(abs_mean_curvature[i]) && abs_mean_curvature[i] >= threshold) features.push_back(i);
-    return features;
+    return internal::members_at_least_mean(members, abs_mean_curvature, options.feature_factor);
   };
   auto extreme = [&](const std::vector<std::size_t>& candidates, const std::function<double(const Eigen::Vector3d&)>& score) {
     std::size_t best = Face_profile::no_vertex;

@@ -395,22 +395,8 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       if(mis.name == name) return name + " is missing (" + mis.reason + ")";
     return name + " is missing";
   };
-  auto members_of = [&](int area) {
-    std::vector<std::size_t> members;
-    for(std::size_t i = 0; i < n; ++i)
-      if(areas[i] == area) members.push_back(i);
-    return members;
-  };
-  auto features_of = [&](const std::vector<std::size_t>& members) {
-    double sum = 0;
-    std::size_t count = 0;
-    for(std::size_t i : members)
-      if(std::isfinite(evaluation[i])) sum += evaluation[i], ++count;
-    std::vector<std::size_t> features;
-    for(std::size_t i : members)
-      if(count && std::isfinite(evaluation[i]) && evaluation[i] >= sum / double(count)) features.push_back(i);
-    return features;
-  };
+  auto members_of = [&](int area) { return internal::vertices_of_area(areas, area); };
+  auto features_of = [&](const std::vector<std::size_t>& members) { return internal::members_at_least_mean(members, evaluation); };
 
   // eyes
   std::vector<double> upper_lid_heights;
