@@ -266,16 +266,7 @@ void evaluate_estimator(const Estimator_info& info, const Mesh& mesh, Estimate_m
       est.push_back(value);
       truth.push_back(mean ? exact[v.idx()].mean : exact[v.idx()].gauss);
     }
-    if(est.empty()) {
-      row.l1 = row.correlation = row.l1_trimmed = row.correlation_trimmed = nan_value;
-    } else {
-      const Error_metrics m = compare_to_truth(est, truth, iqr_factor);
-      row.l1 = m.l1;
-      row.correlation = m.correlation;
-      row.l1_trimmed = m.l1_trimmed;
-      row.correlation_trimmed = m.correlation_trimmed;
-      row.n_outliers = m.n_outliers;
-    }
+    set_error_metrics(row, est, truth, iqr_factor);
     result.rows.push_back(row);
   }
 }

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -85,6 +86,23 @@ const std::vector<std::string>& study_quantities();
 /// exceeds Q3 + iqr_factor (Q3 - Q1) of all absolute errors (Tukey's far-out fence for factor 3).
 Error_metrics compare_to_truth(const std::vector<double>& estimated, const std::vector<double>& exact,
                                double iqr_factor);
+
+/// writes the metrics of `estimated` against `exact` into `row`'s l1, correlation, l1_trimmed,
+/// correlation_trimmed and n_outliers; NaN metrics when there is nothing to compare.
+template <class Row>
+void set_error_metrics(Row& row, const std::vector<double>& estimated, const std::vector<double>& exact, double iqr_factor)
+{
+  if(estimated.empty()) {
+    row.l1 = row.correlation = row.l1_trimmed = row.correlation_trimmed = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  const Error_metrics m = compare_to_truth(estimated, exact, iqr_factor);
+  row.l1 = m.l1;
+  row.correlation = m.correlation;
+  row.l1_trimmed = m.l1_trimmed;
+  row.correlation_trimmed = m.correlation_trimmed;
+  row.n_outliers = m.n_outliers;
+}
 
 /// returns the least-squares slope of log(error) against log(h) over the pairs with finite
 /// positive values, i.e. the observed order p of error ~ h^p; NaN with fewer than two pairs.

@@ -191,17 +191,8 @@ void compare_method(const Estimator_info& info, Paired_meshes& meshes, double ce
         }
       }
     row.n_used = on_tin.size();
-    if(on_tin.empty()) {
-      row.l1 = row.correlation = row.l1_trimmed = row.correlation_trimmed = nan_value;
-    } else {
-      // the grid plays the truth: the seed measures how far the irregular TIN is from it
-      const Error_metrics m = compare_to_truth(on_tin, on_grid, iqr_factor);
-      row.l1 = m.l1;
-      row.correlation = m.correlation;
-      row.l1_trimmed = m.l1_trimmed;
-      row.correlation_trimmed = m.correlation_trimmed;
-      row.n_outliers = m.n_outliers;
-    }
+    // the grid plays the truth: the seed measures how far the irregular TIN is from it
+    set_error_metrics(row, on_tin, on_grid, iqr_factor);
     result.rows.push_back(row);
   }
   meshes.tin.remove_property_map(tin_map);
