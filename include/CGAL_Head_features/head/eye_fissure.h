@@ -1,0 +1,171 @@
+// Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_HEAD_FEATURES_EYE_FISSURE_H
+#define CGAL_HEAD_FEATURES_EYE_FISSURE_H
+
+// The palpebral fissure of a closed or nearly closed eye (no opening in the mesh): the crease
+// between the lids is strongly concave across it, so its vertices have a strongly negative
+// minimum principal curvature. The crease is looked for in a window placed by the midline
+// profile with anthropometric proportions, and its medial and lateral ends are the eye corners.
+
+#include <CGAL_Head_features/curvature/meyer_curvatures.h>
+#include <CGAL_Head_features/head/area_separation.h>
+#include <CGAL_Head_features/internal/eigen_helpers.h>
+
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace CGAL_Head_features {
+
+/// \ingroup HF_head
+/// options of `find_eye_fissure()`; lengths are multiples of the nose length L (sellion height
+/// above the tip). Farkas ("Anthropometry of the Head and Face", 1994) gives an intercanthal
+/// width of ~0.6-0.65 L, a biocular width of ~1.8 L and an eye fissure ~0.6 L wide, at about
+/// the sellion's height; the sample heads measure 0.37-0.45 L (inner) and 1.0-1.16 L (outer)
+/// from the midline, the corners 0.06-0.28 L below the sellion.
+struct Eye_fissure_options {
+  double window_medial = 0.3;        ///< the window starts this far from the midline, at half the intercanthal width (the nose's side wall is concave too; measured: 0.3 brings the inner corners 1-3 % IOD closer than 0.25)
+  double window_lateral = 1.4;       ///< ... and ends this far from it
+  double window_above_root = 0.3;    ///< ... from this far above the nose root
+  double window_below_root = 0.6;    ///< ... down to this far below it
+  double window_depth = 1.2;         ///< ... and at most this far behind the nose tip
+  /// a crease vertex has k2 <= -crease_factor x the window's mean |H| (measured: 1.5 keeps the
+  /// fissure of mannequin-devil and sfm_reference whole without merging it with the brow).
+  double crease_factor = 1.5;
+  double link_distance = 0.15;       ///< crease vertices closer than this belong to one crease
+  double min_length = 0.35;          ///< a plausible fissure spans at least this laterally ...
+  double max_length = 1.2;           ///< ... and at most this
+  double max_slope = 0.6;            ///< |dz / dx| of its end-to-end line (~31 degrees)
+};
+
+/// \ingroup HF_head
+/// a palpebral fissure: its crease vertices and ends (vertex indices), or why none was found.
+struct Eye_fissure {
+  std::vector<std::size_t> crease;
+  std::size_t inner = Face_profile::no_vertex, outer = Face_profile::no_vertex;
+  std::string problem;
+  bool found() const { return inner != Face_profile::no_vertex && outer != Face_profile::no_vertex; }
+};
+
+namespace internal {
+
+// the clusters of `points` (canonical indices) whose members are chained by gaps of at most `link`
+inline std::vector<std::vector<std::size_t>> single_linkage_clusters(const std::vector<Eigen::Vector3d>& canonical,
+                                                                     const std::vector<std::size_t>& points, double link)
+{
+  std::vector<char> taken(points.size(), 0);
+  std::vector<std::vector<std::size_t>> clusters;
+  const double link2 = link * link;
+  for(std::size_t s = 0; s < points.size(); ++s) {
+    if(taken[s]) continue;
+    taken[s] = 1;
+    std::vector<std::size_t> members{s};
+    for(std::size_t k = 0; k < members.size(); ++k)
+      for(std::size_t t = 0; t < points.size(); ++t)
+        if(!taken[t] && (canonical[points[members[k]]] - canonical[points[t]]).squaredNorm() <= link2) taken[t] = 1, members.push_back(t);
+    for(std::size_t& m : members) m = points[m];
+    clusters.push_back(std::move(members));
+  }
+  return clusters;
+}
+
+} // namespace internal
+
+/// \ingroup HF_head
+/// finds the palpebral fissure of the eye `eye` (`right_eye`, +x of the head frame, or
+/// `left_eye`) as the widest plausible crease in the eye window: the window vertices with
+/// k2 <= -crease_factor x mean |H| (Meyer et al. 2003 at each window vertex) are chained into
+/// creases by gaps of at most `link_distance` L; a crease is plausible when its lateral span is
+/// within [min_length, max_length] L and its end-to-end line is no steeper than `max_slope`.
+/// The corners are the crease vertices closest to (inner) and farthest from (outer) the midline.
+///
+/// \param canonical the canonical position per vertex index
+/// \param profile the midline profile; without nose tip, root and length no window can be placed
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Vector3d>& canonical, const Face_profile& profile,
+                             int eye, const Eye_fissure_options& options = {},
+                             const NamedParameters& np = CGAL::parameters::default_values())
+{
+  Eye_fissure fissure;
+  if(eye != right_eye && eye != left_eye) throw Invalid_input("find_eye_fissure: the eye must be right_eye or left_eye");
+  if(canonical.size() != num_vertices(tm)) throw Invalid_input("find_eye_fissure: one canonical position per vertex expected");
+  if(!(options.window_lateral > options.window_medial) || !(options.crease_factor > 0) || !(options.link_distance > 0) ||
+     !(options.max_length > options.min_length) || !(options.max_slope > 0))
+    throw Invalid_input("find_eye_fissure: inconsistent options");
+  if(profile.nose_tip == Face_profile::no_vertex || profile.nose_root == Face_profile::no_vertex || !(profile.nose_length > 0)) {
+    fissure.problem = "no eye window: the face profile lacks the nose tip or root";
+    return fissure;
+  }
+  const double L = profile.nose_length;
+  const double sign = eye == right_eye ? 1 : -1;
+  auto lateral = [&](const Eigen::Vector3d& c) { return sign * (c.x() - profile.tip.x()); };
+  const auto index = get(CGAL::vertex_index, tm);
+
+  std::vector<std::size_t> window;
+  std::vector<double> min_curvature;
+  double abs_mean_sum = 0;
+  for(auto v : vertices(tm)) {
+    const std::size_t i = get(index, v);
+    const Eigen::Vector3d& c = canonical[i];
+    const double d = lateral(c);
+    if(d < options.window_medial * L || d > options.window_lateral * L || c.z() > profile.root.z() + options.window_above_root * L ||
+       c.z() < profile.root.z() - options.window_below_root * L || c.y() < profile.tip.y() - options.window_depth * L)
+      continue;
+    const auto estimate = meyer_curvatures_at(v, tm, Meyer_options{}, np);
+    if(!estimate.is_valid()) continue;
+    window.push_back(i);
+    min_curvature.push_back(CGAL::to_double(estimate.k2));
+    abs_mean_sum += std::abs(CGAL::to_double(estimate.mean));
+  }
+  if(window.empty()) {
+    fissure.problem = "the eye window holds no vertex with a curvature estimate";
+    return fissure;
+  }
+  // a crease flatter than a tenth of the inverse nose length is no fissure: without this floor a flat
+  // window (mean |H| ~ 0) would call its round-off noise a crease
+  const double threshold = -options.crease_factor * std::max(abs_mean_sum / double(window.size()), 0.1 / L);
+  std::vector<std::size_t> crease_vertices;
+  for(std::size_t k = 0; k < window.size(); ++k)
+    if(min_curvature[k] <= threshold) crease_vertices.push_back(window[k]);
+
+  double best_span = 0, widest_rejected = -1;
+  std::string rejected = "no concave crease in the eye window";
+  for(auto& cluster : internal::single_linkage_clusters(canonical, crease_vertices, options.link_distance * L)) {
+    std::size_t inner = cluster.front(), outer = cluster.front();
+    for(std::size_t i : cluster) {
+      if(lateral(canonical[i]) < lateral(canonical[inner])) inner = i;
+      if(lateral(canonical[i]) > lateral(canonical[outer])) outer = i;
+    }
+    const double span = lateral(canonical[outer]) - lateral(canonical[inner]);
+    const double rise = std::abs(canonical[outer].z() - canonical[inner].z());
+    if(span < options.min_length * L || span > options.max_length * L || rise > options.max_slope * span) {
+      if(span <= widest_rejected) continue;
+      widest_rejected = span;
+      if(rise > options.max_slope * span) {
+        rejected = "the widest concave crease in the eye window is too steep for a fissure";
+        continue;
+      }
+      rejected = "the widest concave crease in the eye window spans " + std::to_string(span / L) + " nose lengths (" +
+                 std::to_string(options.min_length) + " to " + std::to_string(options.max_length) + " expected)";
+      continue;
+    }
+    if(span > best_span) {
+      best_span = span;
+      fissure.inner = inner;
+      fissure.outer = outer;
+      fissure.crease = std::move(cluster);
+    }
+  }
+  if(!fissure.found()) fissure.problem = rejected;
+  return fissure;
+}
+
+} // namespace CGAL_Head_features
+
+#endif // CGAL_HEAD_FEATURES_EYE_FISSURE_H

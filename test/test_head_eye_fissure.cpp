@@ -1,0 +1,202 @@
+// Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
+#include <CGAL_Head_features/head/eye_fissure.h>
+
+#include <CGAL_Head_features/head/landmark_scoring.h>
+
+#include "head_pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace HF = CGAL_Head_features;
+namespace fs = std::filesystem;
+using HF::Mesh;
+
+namespace {
+
+// a flat face in the x-z plane (forward +y, up +z) with a lens-shaped V groove of constant wall
+// slope: the groove is w(x) = w0 sqrt(1 - ((x - centre) / half)^2) high around z = z0 and s w(x)
+// deep, so its bottom line, a sharp concave crease, runs exactly from centre - half to centre + half
+struct Grooved_face {
+  Mesh mesh;
+  std::vector<Eigen::Vector3d> canonical;
+  HF::Face_profile profile;
+  double h = 0.02, centre = 0.7, half = 0.3, z0 = -0.1, w0 = 0.06, slope = 1.0;
+};
+
+Grooved_face make_grooved_face()
+{
+  Grooved_face g;
+  const int nx = 81, nz = 66;  // x in [0, 1.6], z in [-0.8, 0.5]
+  std::vector<Mesh::Vertex_index> grid;
+  for(int i = 0; i < nx; ++i)
+    for(int k = 0; k < nz; ++k) {
+      const double x = i * g.h, z = -0.8 + k * g.h;
+      const double u = (x - g.centre) / g.half;
+      const double w = u * u < 1 ? g.w0 * std::sqrt(1 - u * u) : 0;
+      const double y = -g.slope * std::max(0.0, w - std::abs(z - g.z0));
+      grid.push_back(g.mesh.add_vertex(Mesh::Point(x, y, z)));
+      g.canonical.emplace_back(x, y, z);
+    }
+  auto at = [&](int i, int k) { return grid[std::size_t(i * nz + k)]; };
+  // counter-clockwise seen from +y, so the normals face forward
+  for(int i = 0; i + 1 < nx; ++i)
+    for(int k = 0; k + 1 < nz; ++k) {
+      g.mesh.add_face(at(i, k), at(i, k + 1), at(i + 1, k));
+      g.mesh.add_face(at(i + 1, k), at(i, k + 1), at(i + 1, k + 1));
+    }
+  // the midline at x = 0, the nose root at z = 0 one unit (the nose length) above the tip
+  g.profile.nose_tip = g.profile.nose_root = 0;
+  g.profile.tip = Eigen::Vector3d(0, 0.5, -1);
+  g.profile.root = Eigen::Vector3d(0, 0, 0);
+  g.profile.nose_length = 1;
+  return g;
+}
+
+TEST(EyeFissure, GrooveEndsAreTheCorners)
+{
+  const Grooved_face g = make_grooved_face();
+  const HF::Eye_fissure fissure = HF::find_eye_fissure(g.mesh, g.canonical, g.profile, HF::right_eye);
+  ASSERT_TRUE(fissure.found()) << fissure.problem;
+  // the crease ends at the lens tips; the grid resolves them to one spacing (the wall kinks close
+  // to within a cell of the tip, so the last concave bottom vertex may stop one cell short)
+  const double diagonal = std::sqrt(2.0) * g.h;
+  EXPECT_NEAR(g.canonical[fissure.inner].x(), g.centre - g.half, diagonal);
+  EXPECT_NEAR(g.canonical[fissure.outer].x(), g.centre + g.half, diagonal);
+  EXPECT_NEAR(g.canonical[fissure.inner].z(), g.z0, diagonal);
+  EXPECT_NEAR(g.canonical[fissure.outer].z(), g.z0, diagonal);
+}
+
+TEST(EyeFissure, MirroredGrooveIsTheLeftEye)
+{
+  Grooved_face g = make_grooved_face();
+  for(auto& c : g.canonical) c.x() = -c.x();
+  const HF::Eye_fissure left = HF::find_eye_fissure(g.mesh, g.canonical, g.profile, HF::left_eye);
+  ASSERT_TRUE(left.found()) << left.problem;
+  EXPECT_NEAR(g.canonical[left.inner].x(), -(g.centre - g.half), std::sqrt(2.0) * g.h);
+  // nothing on the right side: the fissure is not invented
+  const HF::Eye_fissure right = HF::find_eye_fissure(g.mesh, g.canonical, g.profile, HF::right_eye);
+  EXPECT_FALSE(right.found());
+  EXPECT_FALSE(right.problem.empty());
+}
+
+TEST(EyeFissure, ScaledGrooveGivesTheSameCorners)
+{
+  // lengths are in nose lengths, so scaling the face and its profile keeps the same vertices
+  const Grooved_face g = make_grooved_face();
+  Grooved_face big = make_grooved_face();
+  const double factor = 7.5;
+  for(auto v : big.mesh.vertices()) {
+    const auto& p = big.mesh.point(v);
+    big.mesh.point(v) = Mesh::Point(factor * p.x(), factor * p.y(), factor * p.z());
+  }
+  for(auto& c : big.canonical) c *= factor;
+  big.profile.tip *= factor;
+  big.profile.root *= factor;
+  big.profile.nose_length *= factor;
+  const HF::Eye_fissure a = HF::find_eye_fissure(g.mesh, g.canonical, g.profile, HF::right_eye);
+  const HF::Eye_fissure b = HF::find_eye_fissure(big.mesh, big.canonical, big.profile, HF::right_eye);
+  ASSERT_TRUE(a.found() && b.found());
+  EXPECT_EQ(a.inner, b.inner);
+  EXPECT_EQ(a.outer, b.outer);
+}
+
+TEST(EyeFissure, FlatFaceHasNoFissure)
+{
+  Grooved_face g = make_grooved_face();
+  for(auto v : g.mesh.vertices()) {
+    const auto& p = g.mesh.point(v);
+    g.mesh.point(v) = Mesh::Point(p.x(), 0, p.z());
+  }
+  const HF::Eye_fissure fissure = HF::find_eye_fissure(g.mesh, g.canonical, g.profile, HF::right_eye);
+  EXPECT_FALSE(fissure.found());
+  EXPECT_FALSE(fissure.problem.empty());
+}
+
+std::string read_text(const fs::path& path)
+{
+  std::ifstream is(path);
+  std::stringstream buffer;
+  buffer << is.rdbuf();
+  return buffer.str();
+}
+
+// the pipeline's landmarks on a real head scored against its ground truth, eye errors printed
+HF::Landmark_score score_head(const fs::path& mesh_path, const std::string& stem)
+{
+  Mesh mesh;
+  HF::read_triangle_mesh(mesh_path, mesh);
+  const HF::Head_pipeline_result result = HF::run_head_pipeline(mesh);
+  EXPECT_TRUE(result.frame.found) << result.frame.reason;
+  const HF::Landmark_set gt =
+      HF::landmarks_from_json(HF::parse_json(read_text(fs::path(HF_SHARED_DATA_DIR) / (stem + ".landmarks.json"))));
+  const HF::Landmark_score score = HF::score_landmarks(gt, result.landmarks);
+  std::printf("== %s (IOD %g): median %.2f %% IOD, < 5 %%: %.0f %%, < 10 %%: %.0f %%\n", stem.c_str(), score.iod,
+              100 * score.median_nme_all, 100 * score.share_below_5_percent, 100 * score.share_below_10_percent);
+  for(const auto& e : score.errors)
+    if(e.name.find("_eye_") != std::string::npos) {
+      if(e.missing) std::printf("   %-28s missing\n", e.name.c_str());
+      else std::printf("   %-28s %7.2f %% IOD\n", e.name.c_str(), 100 * e.nme);
+    }
+  return score;
+}
+
+double nme_of(const HF::Landmark_score& score, const std::string& name)
+{
+  const HF::Landmark_error* e = score.find(name);
+  return e && !e->missing ? e->nme : std::numeric_limits<double>::infinity();
+}
+
+const char* const corner_names[] = {"right_eye_outer", "right_eye_inner", "left_eye_inner", "left_eye_outer"};
+const char* const lid_names[] = {"right_eye_upper_lid_outer", "right_eye_upper_lid_inner", "right_eye_lower_lid_outer",
+                                 "right_eye_lower_lid_inner", "left_eye_upper_lid_outer",  "left_eye_upper_lid_inner",
+                                 "left_eye_lower_lid_outer",  "left_eye_lower_lid_inner"};
+
+bool ground_truth_present(const std::string& stem)
+{
+  return fs::exists(fs::path(HF_SHARED_DATA_DIR) / (stem + ".landmarks.json"));
+}
+
+TEST(EyeFissureHeads, MannequinDevilCorners)
+{
+  const fs::path path = fs::path(HF_SAMPLES_DIR) / "mannequin-devil.off";
+  if(!fs::exists(path)) GTEST_SKIP() << path << " is missing (run ./setup.sh samples)";
+  if(!ground_truth_present("mannequin-devil")) GTEST_SKIP() << "the ground truth in " << HF_SHARED_DATA_DIR << " is missing";
+  const HF::Landmark_score score = score_head(path, "mannequin-devil");
+  // measured (fissure rule): corners 8.4 / 4.8 / 5.8 / 4.4 % IOD (right outer, right inner, left inner, left
+  // outer; the area rule gave 8.4 / 5.8 / 6.2 / 4.4). The 5 % goal is not reached: the right outer crease runs on
+  // past the canthus. The annotation's own uncertainty is 0.3 units (2.2 % IOD); the bound leaves ~1.5 % above
+  // the worst corner.
+  for(const char* name : corner_names) EXPECT_LT(nme_of(score, name), 0.10) << name;
+}
+
+TEST(EyeFissureHeads, SfmReferenceEyesPresent)
+{
+  const fs::path path = fs::path(HF_SHARED_DATA_DIR) / "sfm_reference.obj";
+  if(!fs::exists(path) || !ground_truth_present("sfm_reference")) GTEST_SKIP() << path << " or its ground truth is missing";
+  const HF::Landmark_score score = score_head(path, "sfm_reference");
+  // before the fissure rule no eye was found at all (all 12 missing). Measured: lids 5.1-8.9 % IOD (feature-line
+  // margins between the fissure's ends), corners 7.5 (outer) and 11.5 % IOD (inner, the crease reaching the
+  // window's medial edge at 0.3 nose lengths); the mesh is exactly symmetric, so both sides measure the same.
+  // Bounds ~2.5 % above the measured values (the 10 % goal for the inner corners is not reached).
+  for(const char* name : lid_names) EXPECT_LT(nme_of(score, name), 0.115) << name;
+  for(const char* name : corner_names) EXPECT_LT(nme_of(score, name), 0.14) << name;
+}
+
+TEST(EyeFissureHeads, WaltHeadKeepsTheOpeningRule)
+{
+  const fs::path path = fs::path(HF_SHARED_DATA_DIR) / "WaltHead.obj";
+  if(!fs::exists(path) || !ground_truth_present("WaltHead")) GTEST_SKIP() << path << " or its ground truth is missing";
+  const HF::Landmark_score score = score_head(path, "WaltHead");
+  // the eyes are holes: corners and lids are the hole boundary's vertices the annotator picked, exactly
+  for(const char* name : corner_names) EXPECT_LT(nme_of(score, name), 1e-9) << name;
+  for(const char* name : lid_names) EXPECT_LT(nme_of(score, name), 1e-9) << name;
+}
+
+} // namespace
