@@ -170,8 +170,9 @@ TEST(HeadPipeline, MannequinLandmarks)
 // the areas, so `automatic` runs the detailed mode. Its eyes and mouth are openings of the mesh:
 // the corners are the lateral ends of those boundary loops, which is how the annotators placed
 // them (measured 0.00 % IOD; the bound is the annotators' uncertainty, 0.4-0.5 units = 2.3 % IOD,
-// with 2x margin). The nose root lies in a flat valley (measured 9.0 %). The ears merge with
-// the hair: the right one is not found and the left one is unreliable, so neither is asserted.
+// with 2x margin). The nose root lies in a flat valley (measured 9.0 %). The ear areas merge with
+// the hair and neck; the ear shape rule (ear_points.h) finds the right ear top at 3.7 % IOD (the
+// ear bottoms and the left top are asserted in test_head_ear_points.cpp).
 TEST(HeadPipeline, WaltHeadEyeAndMouthCornersFromOpenings)
 {
   const fs::path path = fs::path(HF_SHARED_DATA_DIR) / "WaltHead.obj";
@@ -186,7 +187,7 @@ TEST(HeadPipeline, WaltHeadEyeAndMouthCornersFromOpenings)
   for(const char* name : {"right_eye_outer", "right_eye_inner", "left_eye_inner", "left_eye_outer", "right_mouth_corner",
                           "left_mouth_corner"})
     EXPECT_LT(nme_of(s, name), 0.05) << name;
-  EXPECT_TRUE(has_missing(run.in_file, "right_ear_top"));
+  EXPECT_LT(nme_of(s, "right_ear_top"), 0.06);
 }
 
 // the SFM reference face: a face only, 845 vertices; the nose tip and the chin hold, the ears must

@@ -11,6 +11,8 @@
 // that applies is reported missing.
 
 #include <CGAL_Head_features/head/area_separation.h>
+#include <CGAL_Head_features/head/eye_fissure.h>
+#include <CGAL_Head_features/head/ear_points.h>
 #include <CGAL_Head_features/head/landmarks.h>
 
 #include <CGAL/boost/graph/iterator.h>
@@ -36,11 +38,21 @@ struct Control_point_options {
   std::size_t min_area_vertices = 10;
   /// use the mesh's openings (boundary loops) as eyes and mouth where they fit (see `classify_face_openings()`).
   bool use_openings = true;
+  /// without an eye opening, take the corners from the palpebral fissure's crease (`find_eye_fissure()`)
+  /// before the extremes of the eye area's feature vertices.
+  bool use_eye_fissure = true;
+  Eye_fissure_options eye_fissure;
   /// use the concave crease between the lips for the mouth corners when there is no mouth opening.
   bool use_lip_crease = true;
   /// without a mouth opening or lip crease, the lip line ends where its valley in the front depth map is
   /// shallower than this share of its depth on the midline.
   double lip_line_end_depth = 0.1;
+  /// look for each ear also as the part of the head side standing out of the skull (`find_ear_points()`),
+  /// used when the ear area is missing or its top / bottom lies off that part.
+  bool use_ear_shape = true;
+  Ear_point_options ear_shape;
+  /// the ear area's top and bottom are kept when both lie within this many nose lengths of the standing-out part.
+  double ear_shape_agreement = 0.25;
 };
 
 /// \ingroup HF_head
@@ -263,7 +275,10 @@ inline std::vector<Face_opening> classify_face_openings(const std::vector<std::v
 /// finds the control points: nose_tip, nose_root and chin from `profile`; the outer and inner
 /// corner of each eye as the feature vertices of the eye area farthest from and closest to the
 /// symmetry plane; the mouth corners as the lips' feature vertices farthest right and left; the
-/// top and bottom of each ear as the highest and lowest feature vertex of its area. Eye and
+/// top and bottom of each ear as the highest and lowest feature vertex of its area at ear height,
+/// unless that area is missing or one of them lies farther than `ear_shape_agreement` L from the
+/// part of the head side standing out of the skull (`find_ear_points()`): then that part's highest
+/// and lowest vertex. Eye and
 /// mouth openings (`classify_face_openings()`) take precedence: their lateral ends are the
 /// corners. Without a mouth opening and with `signed_mean_curvature` given, the mouth corners
 /// are the lateral ends of the lip crease: the concave vertices (H < 0, |H| at least the window's
@@ -347,9 +362,19 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
       add(side + "_eye_inner", extreme(o->vertices, [&](const Eigen::Vector3d& c) { return -sign * c.x(); }), name);
       continue;
     }
+    std::string no_fissure;
+    if(options.use_eye_fissure) {
+      const Eye_fissure fissure = find_eye_fissure(tm, canonical, profile, eye, options.eye_fissure, np);
+      if(fissure.found()) {
+        add(side + "_eye_outer", fissure.outer, name);
+        add(side + "_eye_inner", fissure.inner, name);
+        continue;
+      }
+      no_fissure = "; no palpebral fissure: " + fissure.problem;
+    }
     if(members.size() < options.min_area_vertices) {
       for(const char* what : {"_eye_outer", "_eye_inner"})
-        set.missing.push_back({side + what, "the " + name + " area was not found (" + std::to_string(members.size()) + " vertices)"});
+        set.missing.push_back({side + what, "the " + name + " area was not found (" + std::to_string(members.size()) + " vertices)" + no_fissure});
       continue;
     }
     const std::vector<std::size_t> features = features_of(members);
@@ -382,35 +407,62 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
     }
   }
 
+  double edge_sum = 0;
+  std::size_t n_edges = 0;
+  if(options.use_ear_shape)
+    for(auto e : edges(tm)) edge_sum += (canonical[get(index, source(e, tm))] - canonical[get(index, target(e, tm))]).norm(), ++n_edges;
   for(const int ear : {int(right_ear), int(left_ear)}) {
     const std::string side = ear == right_ear ? "right" : "left";
     const std::vector<std::size_t> members = area_members(ear);
+    // the area rule: the highest and lowest feature vertex at ear height (or why there is none)
+    std::size_t top = Face_profile::no_vertex, bottom = Face_profile::no_vertex;
+    std::string problem;
     if(members.size() < options.min_area_vertices) {
-      for(const char* what : {"_ear_top", "_ear_bottom"})
-        set.missing.push_back({side + what, "no " + side + " ear area: no important-area component is centred beyond half a head size to the " +
-                                                side + " of the symmetry plane (no ear in the scan, or the ears merged with the face area)"});
+      problem = "no " + side + " ear area: no important-area component is centred beyond half a head size to the " + side +
+                " of the symmetry plane (no ear in the scan, or the ears merged with the face area)";
+    } else {
+      // the feature vertices trace the helix and the lobe; the dilated area reaches beyond them. By the
+      // neoclassical canon the ear spans the nose's height, sellion to subnasale (Farkas, Hreczko, Kolar and
+      // Munro, "Vertical and horizontal proportions of the face in young adult North American Caucasians",
+      // 1985, found it longer by up to ~0.3 nose lengths), so feature vertices of the area beyond 0.3 L
+      // above the root or below the base belong to the hair or the neck the area merged with
+      std::vector<std::size_t> features = features_of(members);
+      if(profile.nose_root != Face_profile::no_vertex && profile.nose_base != Face_profile::no_vertex && profile.nose_length > 0) {
+        const double above = profile.root.z() + 0.3 * profile.nose_length, below = profile.base.z() - 0.3 * profile.nose_length;
+        std::vector<std::size_t> at_ear_height;
+        for(std::size_t i : features)
+          if(canonical[i].z() <= above && canonical[i].z() >= below) at_ear_height.push_back(i);
+        if(at_ear_height.empty()) problem = "the " + side + " ear area has no feature vertex between the nose root and base heights";
+        features = std::move(at_ear_height);
+      }
+      if(problem.empty() && features.empty()) problem = "the " + side + " ear area has no feature vertex";
+      if(problem.empty()) {
+        top = extreme(features, [](const Eigen::Vector3d& c) { return c.z(); });
+        bottom = extreme(features, [](const Eigen::Vector3d& c) { return -c.z(); });
+      }
+    }
+    // the shape rule overrides an area that merged with hair or neck: its points then lie off the
+    // part of the head side that stands out of the skull
+    if(options.use_ear_shape) {
+      const Ear_points shape = internal::ear_points_from_canonical(canonical, profile, ear == right_ear ? 1 : -1,
+                                                                   n_edges ? edge_sum / double(n_edges) : 0, options.ear_shape);
+      if(shape.found()) {
+        auto off_part = [&](std::size_t v) {
+          double nearest = std::numeric_limits<double>::infinity();
+          for(std::size_t i : shape.part) nearest = std::min(nearest, (canonical[i] - canonical[v]).squaredNorm());
+          return std::sqrt(nearest) > options.ear_shape_agreement * profile.nose_length;
+        };
+        if(top == Face_profile::no_vertex || off_part(top) || off_part(bottom)) top = shape.top, bottom = shape.bottom;
+      } else if(top == Face_profile::no_vertex) {
+        problem += "; " + shape.problem;
+      }
+    }
+    if(top == Face_profile::no_vertex) {
+      for(const char* what : {"_ear_top", "_ear_bottom"}) set.missing.push_back({side + what, problem});
       continue;
     }
-    // the feature vertices trace the helix and the lobe; the dilated area reaches beyond them. By the
-    // neoclassical canon the ear spans the nose's height, sellion to subnasale (Farkas, Hreczko, Kolar and
-    // Munro, "Vertical and horizontal proportions of the face in young adult North American Caucasians",
-    // 1985, found it longer by up to ~0.3 nose lengths), so feature vertices of the area beyond 0.3 L
-    // above the root or below the base belong to the hair or the neck the area merged with
-    std::vector<std::size_t> features = features_of(members);
-    if(profile.nose_root != Face_profile::no_vertex && profile.nose_base != Face_profile::no_vertex && profile.nose_length > 0) {
-      const double above = profile.root.z() + 0.3 * profile.nose_length, below = profile.base.z() - 0.3 * profile.nose_length;
-      std::vector<std::size_t> at_ear_height;
-      for(std::size_t i : features)
-        if(canonical[i].z() <= above && canonical[i].z() >= below) at_ear_height.push_back(i);
-      if(at_ear_height.empty()) {
-        for(const char* what : {"_ear_top", "_ear_bottom"})
-          set.missing.push_back({side + what, "the " + side + " ear area has no feature vertex between the nose root and base heights"});
-        continue;
-      }
-      features = std::move(at_ear_height);
-    }
-    add(side + "_ear_top", extreme(features, [](const Eigen::Vector3d& c) { return c.z(); }), head_area_name(ear));
-    add(side + "_ear_bottom", extreme(features, [](const Eigen::Vector3d& c) { return -c.z(); }), head_area_name(ear));
+    add(side + "_ear_top", top, head_area_name(ear));
+    add(side + "_ear_bottom", bottom, head_area_name(ear));
   }
   return set;
 }

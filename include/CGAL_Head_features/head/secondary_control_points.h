@@ -50,6 +50,13 @@ struct Secondary_control_point_options {
   double ear_rim_fraction = 0.25;
   /// an area with fewer vertices than this is treated as not found (as in `Control_point_options`).
   std::size_t min_area_vertices = 10;
+  /// without inner eye corners (whose distance from the midline bounds the ala by the orbitonasal canon), a
+  /// nostril point lies at most this many nose lengths L from the midline: the alar width is ~32-35 mm
+  /// and the sellion-to-tip height ~35 mm (Farkas 1994), so the ala ends ~0.5 L to each side.
+  double nostril_max_lateral = 0.5;
+  /// the canon holds within about a quarter (Farkas, Hreczko, Kolar and Munro 1985): a nose feature vertex
+  /// up to this multiple of the half width out is still taken for the nostril.
+  double nostril_lateral_tolerance = 1.25;
 };
 
 namespace internal {
@@ -341,7 +348,11 @@ inline std::vector<std::string> secondary_control_point_names()
 ///   forward midline vertices at the heights half way from the tip to the root, half way from
 ///   the tip to the subnasale, and of the upper lids' 1/3 and 2/3 points; the nostrils are the
 ///   nose-area feature vertices (or rim vertices of a nostril hole within half a nose length of
-///   the midline) farthest lateral plus down from the tip.
+///   the midline) farthest lateral plus down from the tip; when that vertex lies farther from the
+///   midline than the inner eye corners (or `nostril_max_lateral` L without them), i.e. on the
+///   cheek (beyond `nostril_lateral_tolerance` times it), the most lateral vertex within that half
+///   width that is concave seen from the front (behind the mean of its neighbours), between the
+///   tip and subnasale heights: the alar base.
 /// - Ears (seed's v3, v4, v5): the feature vertex farthest back within the top / bottom quarter
 ///   of the ear height, and the ear-area vertex nearest the middle of the ear top and bottom.
 ///
@@ -555,6 +566,11 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
         if(on_border[i] && !std::isfinite(evaluation[i]) && std::abs(c[i].x() - profile.tip.x()) <= reach &&
            c[i].y() >= profile.tip.y() - 2 * reach)
           features.push_back(i);
+    // the orbitonasal canon: the nose is as wide as the eyes' inner corners are apart (Farkas,
+    // Hreczko, Kolar and Munro 1985 found it within a few mm), so the inner corners bound the alae
+    std::vector<double> inner_corner_offsets;
+    for(const char* side : {"right_eye_inner", "left_eye_inner"})
+      if(const std::size_t v = primary_vertex(side); v != none) inner_corner_offsets.push_back(std::abs(c[v].x() - profile.tip.x()));
     for(const char* side : {"right", "left"}) {
       const std::string name = std::string(side) + "_nostril";
       const double sign = side == std::string("right") ? 1 : -1;
@@ -575,7 +591,29 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
         if(dx <= 0 || c[i].z() > profile.tip.z() || c[i].z() < profile.base.z() - 0.5 * length) continue;
         if(const double score = dx - dz; score > best_score) best_score = score, best = i;
       }
-      add(name, best, "nose", "no nose feature vertex below the tip on the " + std::string(side) + " side");
+      // well beyond the nose's half width the feature vertex is on the cheek: the alar base is then
+      // the lateral end of the concave crease around the ala between the tip and subnasale heights
+      // (a vertex concave seen from the front lies behind the mean of its neighbours), within the half width
+      double max_lateral = options.nostril_max_lateral * std::max(profile.nose_length, m.mean_edge);
+      if(!inner_corner_offsets.empty()) {
+        max_lateral = 0;
+        for(double d : inner_corner_offsets) max_lateral += d / double(inner_corner_offsets.size());
+      }
+      if(best != none && sign * (c[best].x() - profile.tip.x()) > options.nostril_lateral_tolerance * max_lateral) {
+        std::size_t crease = none;
+        for(std::size_t i = 0; i < n; ++i) {
+          const double dx = sign * (c[i].x() - profile.tip.x());
+          if(dx <= 0.15 * max_lateral || dx > max_lateral || c[i].z() > profile.tip.z() || c[i].z() < profile.base.z() ||
+             c[i].y() < profile.tip.y() - profile.nose_length || m.neighbours[i].empty())
+            continue;
+          double mean_y = 0;
+          for(std::size_t w : m.neighbours[i]) mean_y += c[w].y();
+          if(mean_y / double(m.neighbours[i].size()) <= c[i].y()) continue;
+          if(crease == none || dx > sign * (c[crease].x() - profile.tip.x())) crease = i;
+        }
+        best = crease;
+      }
+      add(name, best, "nose", "no nose feature vertex below the tip within the nose's half width on the " + std::string(side) + " side");
     }
   }
 
@@ -583,7 +621,19 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
   for(const int ear : {int(right_ear), int(left_ear)}) {
     const std::string side = ear == right_ear ? "right" : "left";
     const std::size_t top = primary_vertex(side + "_ear_top"), bottom = primary_vertex(side + "_ear_bottom");
-    const std::vector<std::size_t> members = members_of(ear);
+    std::vector<std::size_t> members = members_of(ear);
+    if(members.size() < options.min_area_vertices && top != none && bottom != none) {
+      // an ear found by its shape (`find_ear_points()`) has no area: the head side's outermost
+      // vertices between its top and bottom stand in, the auricle being about half as wide as
+      // tall and reaching back from the lobe (Farkas 1994: ~33 mm by ~62 mm)
+      const double sign = ear == right_ear ? 1 : -1, height = c[top].z() - c[bottom].z();
+      const double inner = std::min(sign * c[top].x(), sign * c[bottom].x());
+      const double front = std::max(c[top].y(), c[bottom].y()) + 0.25 * height, back = std::min(c[top].y(), c[bottom].y()) - 0.6 * height;
+      members.clear();
+      for(std::size_t i = 0; i < n; ++i)
+        if(c[i].z() >= c[bottom].z() && c[i].z() <= c[top].z() && sign * c[i].x() >= inner && c[i].y() <= front && c[i].y() >= back)
+          members.push_back(i);
+    }
     std::string problem;
     if(top == none) problem = why_missing(side + "_ear_top");
     else if(bottom == none) problem = why_missing(side + "_ear_bottom");
