@@ -6,6 +6,9 @@
 #include <CGAL_Head_features/head/head_frame.h>
 #include <CGAL_Head_features/io/mesh_io.h>
 #include <CGAL_Head_features/selection/vertex_regions.h>
+#include <CGAL_Head_features/study/analytic_surfaces.h>
+
+#include <CGAL/subdivision_method_3.h>
 
 #include <gtest/gtest.h>
 
@@ -117,4 +120,103 @@ TEST(ImportantAreas, RadiusRuleIsResolutionIndependentAndChecksItsInput)
   options.final_dilation = false;
   EXPECT_EQ(HF::detect_important_areas(mesh, curvatures, scale, selected, options).final_dilation_k, 0u);
   EXPECT_THROW(HF::detect_important_areas(mesh, curvatures, 0.0, selected, options), HF::Invalid_input);
+}
+
+namespace {
+struct Area_run {
+  HF::Important_area_report report;
+  double edge_over_scale = 0;
+};
+
+// runs detect_important_areas() with `options` on `mesh` (Meyer curvature, the estimated frame's scale)
+Area_run areas_of(Mesh& mesh, const HF::Important_area_options& options)
+{
+  auto curvatures = mesh.add_property_map<Mesh::Vertex_index, HF::Estimate>("v:hf_test_curvature").first;
+  HF::compute_meyer_curvatures(mesh, curvatures);
+  auto selected = mesh.add_property_map<Mesh::Vertex_index, std::uint8_t>("v:hf_test_selected", 0).first;
+  const HF::Head_frame_estimate frame = HF::estimate_head_frame(mesh);
+  EXPECT_TRUE(frame.found) << frame.reason;
+  Area_run run;
+  run.report = HF::detect_important_areas(mesh, curvatures, frame.frame.scale, selected, options);
+  run.edge_over_scale = run.report.mean_edge_length / frame.frame.scale;
+  return run;
+}
+
+Mesh loop_subdivided(Mesh mesh)
+{
+  CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(1));
+  return mesh;
+}
+} // namespace
+
+// The automatic rule keeps the seed's table on the 13k head (inside 8k-13k vertices) and, on its
+// 52k Loop copy, reaches the same surface distance: the rings times the mean edge stay within half
+// an edge (the rounding of k) of the radius 0.17 head sizes, where the seed table's k = 15 would
+// reach 0.25 head sizes (1.5x farther). Mode seed keeps the table there.
+TEST(ImportantAreas, AutomaticNeighbourhoodKeepsTheSurfaceRadiusOnAFinerCopy)
+{
+  const std::string path = std::string(HF_SAMPLES_DIR) + "/mannequin-devil.off";
+  if(!std::filesystem::exists(path)) GTEST_SKIP() << path << " is missing (run ./setup.sh samples)";
+  Mesh input;
+  HF::read_triangle_mesh(path, input);
+  Mesh fine = loop_subdivided(input);
+  const HF::Important_area_options automatic;
+  const Area_run coarse_run = areas_of(input, automatic);
+  EXPECT_EQ(coarse_run.report.k_rule, "seed_table");
+  EXPECT_EQ(coarse_run.report.k, 5u);
+  EXPECT_EQ(coarse_run.report.mode, HF::Area_mode::seed);
+  const Area_run fine_run = areas_of(fine, automatic);
+  EXPECT_EQ(fine_run.report.k_rule, "radius");
+  EXPECT_EQ(fine_run.report.mode, HF::Area_mode::seed);
+  const double reach = fine_run.report.k * fine_run.edge_over_scale;
+  EXPECT_NEAR(reach, automatic.radius, 0.5 * fine_run.edge_over_scale);
+  EXPECT_NEAR(reach / (coarse_run.report.k * coarse_run.edge_over_scale), 1.0, 0.1);  // measured 1.00: k 10 x 0.0164 vs 5 x 0.0332
+  EXPECT_EQ(fine_run.report.final_dilation_k, fine_run.report.k);
+
+  HF::Important_area_options seed_table;
+  seed_table.neighbourhood = HF::Area_neighbourhood::seed_table;
+  const Area_run table_run = areas_of(fine, seed_table);
+  EXPECT_EQ(table_run.report.k, 15u);
+  EXPECT_EQ(table_run.report.k_rule, "seed_table");
+}
+
+// The detailed mode's averaging is a radius too: 2 rings on the 8k WaltHead (0.10 head sizes),
+// 4 on its 32k Loop copy, whose edges are half as long; the detailed threshold keeps the same
+// 15 % of the vertices at both resolutions, within the ties of the quantile.
+TEST(ImportantAreas, DetailedSmoothingKeepsItsRadiusOnAFinerCopy)
+{
+  const std::string path = std::string(HF_SHARED_DATA_DIR) + "/WaltHead.obj";
+  if(!std::filesystem::exists(path)) GTEST_SKIP() << path << " is missing (/work/shared/data)";
+  Mesh input;
+  HF::read_triangle_mesh(path, input);
+  Mesh fine = loop_subdivided(input);
+  const HF::Important_area_options automatic;
+  for(Mesh* mesh : {&input, &fine}) {
+    const Area_run run = areas_of(*mesh, automatic);
+    EXPECT_EQ(run.report.mode, HF::Area_mode::detailed);
+    EXPECT_NEAR(run.report.smoothing_rings * run.edge_over_scale, automatic.detailed_smoothing_radius, 0.5 * run.edge_over_scale);
+    EXPECT_NEAR(double(run.report.n_thresholded) / double(mesh->number_of_vertices()), automatic.detailed_share, 0.01);
+  }
+  HF::Important_area_options two_rings;
+  two_rings.detailed_smoothing_rings = 2;
+  EXPECT_EQ(areas_of(fine, two_rings).report.smoothing_rings, 2u);
+  HF::Important_area_options bad;
+  bad.detailed_smoothing_radius = 0;
+  EXPECT_THROW(areas_of(fine, bad), HF::Invalid_input);
+}
+
+// On a uniform mesh a share of the area is a share of the vertices: the area-weighted quantile of
+// the detailed mode must match the vertex quantile on an icosphere (all vertex areas within a few %)
+TEST(ImportantAreas, AreaWeightedQuantileMatchesTheVertexQuantileOnAUniformMesh)
+{
+  Mesh sphere;
+  HF::study::make_icosphere(1.0, 4, sphere);
+  auto value = sphere.add_property_map<Mesh::Vertex_index, double>("v:hf_test_value", 0).first;
+  for(auto v : sphere.vertices()) value[v] = sphere.point(v).z();  // uniform in [-1, 1] by area (Archimedes)
+  const double by_vertices = HF::internal::upper_quantile(sphere, value, 0.15);
+  const double by_area = HF::internal::area_weighted_upper_quantile(sphere, sphere.points(), value, 0.15);
+  // exact for the area: z above 1 - 2 * 0.15 = 0.7; 2562 vertices leave a discretisation of about
+  // one vertex row (0.04 in z at level 4), and the vertex share also sees the uneven vertex areas
+  EXPECT_NEAR(by_area, 0.7, 0.02);
+  EXPECT_NEAR(by_vertices, 0.7, 0.05);
 }

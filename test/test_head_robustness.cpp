@@ -156,15 +156,17 @@ Mesh rotated_scaled_translated(Mesh mesh)
 
 } // namespace
 
-// The bar is 5 % IOD between resolutions. Measured (mannequin-devil, IOD 13.39): the nose
-// tip holds (max 3.6 %), the nose root nearly (8.1 %); input vs Loop (13k vs 52k vertices) keeps
-// all 13 landmarks and chin, right eye outer, mouth corners, right ear within 4 %, but the inner
-// eye corners move 35-37 % and the left ear 12-19 %. The isotropic 6.9k-vertex copy misses the bar
-// for everything but the nose: the seed table gives it the same k = 5 rings as the 13k input, but
-// its edges are 1.4x longer, so the morphology reaches 1.4x farther, the areas merge, the ears and
-// the chin are lost and the eye and mouth corners move 30-80 % IOD. The k rule (rings from the vertex
-// count inside 5k-30k vertices) is the cause, not the curvature: the radius rule (Loop copy) agrees.
-// Bounds: the measured spreads with about 1.4x margin.
+// The bar is 5 % IOD between resolutions. The areas' k now follows a radius outside the
+// seed's tested 8k-13k vertices (important_areas.h): 5 rings (seed table) on the 13k input, 10 on
+// its 52k Loop copy and 4 on the 6.9k isotropic copy (1.4x longer edges; the table gave it 5), so
+// the morphology reaches 0.17 head sizes at every resolution. Measured (mannequin-devil, IOD 13.39):
+// the nose tip holds (max 3.6 %), the nose root nearly (8.1 %); input vs Loop keeps all landmarks,
+// and eye corners, mouth corners, chin and right ear within 3 % (inner eye corners 0.8-1.5 %), the
+// left ear 12-19 %. The isotropic copy still misses the bar (outer eye corners 13 %, inner 6-18 %,
+// mouth corners 40 %, ears and chin lost) with k = 4 as with k = 5: the seed's vertex-average
+// threshold keeps 29 % of its uniform surface against 17 % of the input, whose small triangles sit
+// on its sculpted detail, so the areas merge whatever the ring count (an area-weighted average
+// turns the input itself "detailed"). Bounds: the measured spreads with about 1.4x margin.
 TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
 {
   if(!fs::exists(mannequin_path)) GTEST_SKIP() << mannequin_path << " is missing (run ./setup.sh samples)";
@@ -178,14 +180,21 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   EXPECT_LT(spread_of(spread, "nose_tip"), 0.05);
   EXPECT_LT(spread_of(spread, "nose_root"), 0.12);
   EXPECT_EQ(runs[0].landmarks.landmarks.size(), runs[1].landmarks.landmarks.size()) << "input vs Loop-subdivided";
+  EXPECT_EQ(runs[0].k_rule, "seed_table");
+  EXPECT_EQ(runs[0].k, 5u);
+  for(std::size_t i : {1, 2}) EXPECT_EQ(runs[i].k_rule, "radius") << runs[i].name;
+  EXPECT_EQ(runs[1].k, 10u);  // 0.17 head sizes / 0.0164
+  EXPECT_EQ(runs[2].k, 4u);   // 0.17 / 0.0470
 }
 
 // Measured (WaltHead, IOD 21.38): nose tip 3.0 %, outer eye corners 1.4-3.3 %, inner ones 4.5-7.2 %,
-// nose root 8.2 %. The chin (20 %) and the mouth corners (44-53 %) move between the 8k input and
-// its 32k Loop copy: the radius rule gives the copy k = 7 instead of the table's 5, the lips area
-// grows into the open mouth hole's rim differently, and the chin follows the lips' lower end. The
-// right ear is missing everywhere (hair merges it), the left ear only agrees input vs Loop (1 %).
-// Bounds: the measured spreads with about 1.4x margin.
+// nose root 8.2 %. k: the table's 5 on the 8k input, the radius rule's 7 on the 32k Loop copy and
+// 3 on the 4.2k isotropic one; the detailed mode averages |H| over 0.10 head sizes (2, 4 and 2
+// rings). The chin (20 %) and the mouth corners (44-53 %) move between the input and its Loop copy
+// with any k: the radius that the table's 5 rings mean on this head (0.25 head sizes, k = 10 on the
+// copy) merges the copy's areas and loses its ears, and 2 or 4 smoothing rings give the same
+// landmarks, so it is not the neighbourhood. The right ear is missing at the input (hair merges it),
+// the left ear only agrees input vs Loop (1-6 %). Bounds: the measured spreads with about 1.4x margin.
 TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
 {
   if(!fs::exists(walt_path)) GTEST_SKIP() << walt_path << " is missing (/work/shared/data)";
@@ -200,6 +209,11 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   EXPECT_LT(spread_of(spread, "right_eye_inner"), 0.10);
   EXPECT_LT(spread_of(spread, "left_eye_inner"), 0.10);
   EXPECT_LT(spread_of(spread, "nose_root"), 0.12);
+  EXPECT_EQ(runs[0].k_rule, "seed_table");
+  EXPECT_EQ(runs[0].k, 5u);
+  for(std::size_t i : {1, 2}) EXPECT_EQ(runs[i].k_rule, "radius") << runs[i].name;
+  EXPECT_EQ(runs[1].k, 7u);  // 0.17 head sizes / 0.0240
+  EXPECT_EQ(runs[2].k, 3u);  // 0.17 / 0.0598
 }
 
 // test_head_pipeline.cpp checks mannequin-devil; the frame by symmetry, lengths in head sizes and

@@ -28,9 +28,9 @@ namespace CGAL_Head_features {
 /// \ingroup HF_head
 /// how `detect_important_areas()` chooses the ring count k of its morphology.
 enum class Area_neighbourhood {
-  automatic,   ///< `seed_table` inside the seed's tested range of vertex counts, `radius` outside it
+  automatic,   ///< `seed_table` inside the seed's tested range (`seed_range_min`-`seed_range_max` vertices), `radius` outside it
   seed_table,  ///< seed 000 §3.3: N <= 13,000 -> 5; N <= 20,000 -> 10; N > 20,000 -> 15
-  radius       ///< k = round(radius / mean edge length), the radius a fraction of the head size
+  radius       ///< k = round(radius * head size / mean edge length): the same surface distance at every resolution
 };
 
 /// \ingroup HF_head
@@ -59,20 +59,31 @@ struct Important_area_options {
   /// the share of vertices the detailed threshold keeps (what the seed's average keeps on the
   /// seed-like head, 14 %, rounded up).
   double detailed_share = 0.15;
-  /// rings of the averaging of the detailed mode: it turns single-vertex spikes of fine detail
-  /// (hair strands, wrinkles) into low values, while feature-scale curvature (eyes, ears, lips)
-  /// survives the averaging.
-  unsigned detailed_smoothing_rings = 2;
+  /// rings of the averaging of the detailed mode; 0 derives them from `detailed_smoothing_radius`.
+  /// The averaging turns single-vertex spikes of fine detail (hair strands, wrinkles) into low
+  /// values, while feature-scale curvature (eyes, ears, lips) survives it.
+  unsigned detailed_smoothing_rings = 0;
+  /// the radius of that averaging as a fraction of `head_scale`: the 2 rings it was tuned with on
+  /// WaltHead (8k vertices, mean edge 0.050 head sizes), so that a finer copy of the head averages
+  /// over the same surface patch rather than over a smaller one.
+  double detailed_smoothing_radius = 0.10;
+  /// whether the detailed share is a share of the surface area rather than of the vertices. Off:
+  /// on WaltHead's uneven 8k input it merged all areas into one component.
+  bool share_of_area = false;
   Area_neighbourhood neighbourhood = Area_neighbourhood::automatic;
   /// an explicit k for the close/open/close steps; 0 derives it from `neighbourhood`.
   unsigned k = 0;
-  /// the radius of `Area_neighbourhood::radius`, as a fraction of `head_scale`. The default is
-  /// what the seed's k = 5 means on its 13k-vertex head (5 mean edges = 0.166 head sizes on
-  /// mannequin-devil.off), so both rules agree where the seed tested its table.
+  /// the radius of `Area_neighbourhood::radius`, as a fraction of `head_scale`: what the seed's
+  /// k = 5 means on its 13k-vertex head (5 mean edges = 0.166 head sizes on mannequin-devil.off),
+  /// so both rules agree where the seed tested its table. Measured on the three resolutions of
+  /// mannequin-devil and WaltHead: 0.15 (k = 3 on the 6.9k copy) finds "ears" 1-1.8 IOD away from
+  /// the real ones; the 0.25 that WaltHead's k = 5 means merges the areas of its 32k copy (k = 10).
   double radius = 0.17;
-  /// vertex counts where the seed's table was tested (its models were 10k-25k-vertex identikit
-  /// heads); outside them `automatic` uses the radius rule.
-  std::size_t seed_range_min = 5000, seed_range_max = 30000;
+  /// vertex counts where `automatic` keeps the seed's table: its k = 5 row, the only one whose
+  /// radius agrees with the 0.17 head sizes above (5 rings of 0.033-0.050 head sizes on the 8k-13k
+  /// sample heads; the table's 10 and 15 rings at 1.2x and 1.5x finer edges reach 1.6-2x farther).
+  /// Below it, a 13k head remeshed to 6.9k kept k = 5 with 1.4x longer edges and its areas merged.
+  std::size_t seed_range_min = 8000, seed_range_max = 13000;
   /// the seed's final dilation; the user may turn it off or choose its k (0: the same k).
   bool final_dilation = true;
   unsigned final_dilation_k = 0;
@@ -88,6 +99,7 @@ struct Important_area_report {
   double seed_share = 0;             ///< share of vertices at or above the average of the raw evaluation
   unsigned k = 0;                 ///< ring count of close/open/close
   unsigned final_dilation_k = 0;  ///< 0 when the dilation was off
+  unsigned smoothing_rings = 0;   ///< rings of the detailed mode's averaging (0 in the seed mode)
   std::string k_rule;             ///< "explicit", "seed_table" or "radius"
   double mean_edge_length = 0;
   double threshold = 0;           ///< the threshold applied to the (seed: raw, detailed: averaged) evaluation
@@ -154,15 +166,61 @@ void average_over_rings(const TriangleMesh& tm, VertexScalarMap values, unsigned
   }
 }
 
+// the value above which the finite values of `share` of the vertices lie
+template <class TriangleMesh, class VertexScalarMap>
+double upper_quantile(const TriangleMesh& tm, VertexScalarMap values, double share)
+{
+  std::vector<double> finite;
+  for(auto v : vertices(tm))
+    if(const double x = get(values, v); std::isfinite(x)) finite.push_back(x);
+  const std::size_t rank = std::min(finite.size() - 1, std::size_t(double(finite.size()) * (1 - share)));
+  std::nth_element(finite.begin(), finite.begin() + std::ptrdiff_t(rank), finite.end());
+  return finite[rank];
+}
+
+// the value above which `share` of the surface lies, a vertex standing for a third of its faces'
+// area: unlike a share of vertices, it does not change where the mesh is finer or coarser
+template <class TriangleMesh, class VertexPointMap>
+auto barycentric_vertex_areas(const TriangleMesh& tm, VertexPointMap vpm)
+{
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  auto area = get(CGAL::dynamic_vertex_property_t<double>(), tm);
+  for(vertex_descriptor v : vertices(tm)) put(area, v, 0.0);
+  for(auto f : faces(tm)) {
+    const auto h = halfedge(f, tm);
+    const vertex_descriptor a = source(h, tm), b = target(h, tm), c = target(next(h, tm), tm);
+    const Eigen::Vector3d pa = to_eigen(get(vpm, a));
+    const double third = (to_eigen(get(vpm, b)) - pa).cross(to_eigen(get(vpm, c)) - pa).norm() / 6;
+    for(vertex_descriptor v : {a, b, c}) put(area, v, get(area, v) + third);
+  }
+  return area;
+}
+
+template <class TriangleMesh, class VertexPointMap, class VertexScalarMap>
+double area_weighted_upper_quantile(const TriangleMesh& tm, VertexPointMap vpm, VertexScalarMap values, double share)
+{
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  const auto area = barycentric_vertex_areas(tm, vpm);
+  std::vector<std::pair<double, double>> weighted;  // value, area
+  double total = 0;
+  for(vertex_descriptor v : vertices(tm))
+    if(const double x = get(values, v); std::isfinite(x)) weighted.emplace_back(x, get(area, v)), total += get(area, v);
+  std::sort(weighted.begin(), weighted.end(), [](const auto& l, const auto& r) { return l.first > r.first; });
+  double above = 0;
+  for(const auto& [x, a] : weighted)
+    if((above += a) >= share * total) return x;
+  return weighted.back().first;
+}
+
 } // namespace internal
 
 /// \ingroup HF_head
 /// selects the important areas of a head (seed 000 §3.3): evaluates `options.quantity` from the
 /// curvature estimates (the seed uses Meyer's, `compute_meyer_curvatures()`), keeps the vertices
 /// at or above the average of the evaluations (`Area_mode::seed`) or, on detailed heads, the
-/// top `detailed_share` of the ring-averaged evaluation (`Area_mode::detailed`), and applies close^k, open^k, close^k and, unless
-/// turned off, dilate^k' (k' = `final_dilation_k` or k). `head_scale` is the length the radius
-/// rule is relative to (`Head_frame::scale`).
+/// top `detailed_share` of the evaluation averaged over `detailed_smoothing_radius` (`Area_mode::detailed`), and applies
+/// close^k, open^k, close^k and, unless turned off, dilate^k' (k' = `final_dilation_k` or k). `head_scale` is the length
+/// the radii are relative to (`Head_frame::scale`).
 ///
 /// \tparam VertexCurvatureMap a `ReadablePropertyMap`, vertex -> `Curvature_estimate<GT>`
 /// \tparam VertexSelectionMap a `ReadWritePropertyMap`, vertex -> `bool` or an integer type
@@ -181,6 +239,22 @@ Important_area_report detect_important_areas(const TriangleMesh& tm, VertexCurva
 
   Important_area_report report;
   report.mean_edge_length = mean_edge_length(tm, vpm);
+  const double edge = std::max(report.mean_edge_length, 1e-300);
+  auto rings_of = [&](double radius) { return static_cast<unsigned>(std::clamp(std::lround(radius * head_scale / edge), 1L, 200L)); };
+
+  auto values = get(CGAL::dynamic_vertex_property_t<double>(), tm);
+  report.n_evaluated = evaluate_quantity(tm, curvatures, options.quantity, values);
+  if(report.n_evaluated == 0) throw Invalid_input("detect_important_areas: no vertex has a valid curvature estimate");
+  // the average stays a vertex average even where it depends on the sampling: weighted by area
+  // (the surface mean), it kept over 25 % of mannequin-devil.off (the vertex average: 14 %), whose
+  // small triangles sit on its sculpted detail, and the head turned "detailed" with no eye, nose or
+  // ear area left
+  report.threshold = average_of_finite(tm, values);
+  report.n_thresholded = select_vertices(tm, values, Threshold::average(), selection);
+  report.seed_share = double(report.n_thresholded) / double(report.n_evaluated);
+  report.mode = options.mode == Area_mode::automatic ? (report.seed_share > options.seed_max_share ? Area_mode::detailed : Area_mode::seed)
+                                                     : options.mode;
+
   const std::size_t n = vertices(tm).size();
   const bool in_seed_range = n >= options.seed_range_min && n <= options.seed_range_max;
   if(options.k > 0) {
@@ -191,31 +265,20 @@ Important_area_report detect_important_areas(const TriangleMesh& tm, VertexCurva
     report.k = seed_neighbourhood_k(n);
     report.k_rule = "seed_table";
   } else {
-    const double rings = options.radius * head_scale / std::max(report.mean_edge_length, 1e-300);
-    report.k = static_cast<unsigned>(std::clamp(std::lround(rings), 1L, 200L));
+    report.k = rings_of(options.radius);
     report.k_rule = "radius";
   }
   report.final_dilation_k = options.final_dilation ? (options.final_dilation_k ? options.final_dilation_k : report.k) : 0;
 
-  auto values = get(CGAL::dynamic_vertex_property_t<double>(), tm);
-  report.n_evaluated = evaluate_quantity(tm, curvatures, options.quantity, values);
-  if(report.n_evaluated == 0) throw Invalid_input("detect_important_areas: no vertex has a valid curvature estimate");
-  report.threshold = average_of_finite(tm, values);
-  report.n_thresholded = select_vertices(tm, values, Threshold::average(), selection);
-  report.seed_share = double(report.n_thresholded) / double(report.n_evaluated);
-  report.mode = options.mode == Area_mode::automatic ? (report.seed_share > options.seed_max_share ? Area_mode::detailed : Area_mode::seed)
-                                                     : options.mode;
   if(report.mode == Area_mode::detailed) {
     if(!(options.detailed_share > 0 && options.detailed_share < 1))
       throw Invalid_input("detect_important_areas: the detailed share must lie in (0, 1)");
+    if(!(options.detailed_smoothing_radius > 0)) throw Invalid_input("detect_important_areas: the smoothing radius must be positive");
+    report.smoothing_rings = options.detailed_smoothing_rings ? options.detailed_smoothing_rings : rings_of(options.detailed_smoothing_radius);
     auto smoothed = get(CGAL::dynamic_vertex_property_t<double>(), tm);
-    internal::average_over_rings(tm, values, options.detailed_smoothing_rings, smoothed);
-    std::vector<double> finite;
-    for(auto v : vertices(tm))
-      if(const double x = get(smoothed, v); std::isfinite(x)) finite.push_back(x);
-    const std::size_t rank = std::min(finite.size() - 1, std::size_t(double(finite.size()) * (1 - options.detailed_share)));
-    std::nth_element(finite.begin(), finite.begin() + std::ptrdiff_t(rank), finite.end());
-    report.threshold = finite[rank];
+    internal::average_over_rings(tm, values, report.smoothing_rings, smoothed);
+    report.threshold = options.share_of_area ? internal::area_weighted_upper_quantile(tm, vpm, smoothed, options.detailed_share)
+                                             : internal::upper_quantile(tm, smoothed, options.detailed_share);
     report.n_thresholded = select_vertices(tm, smoothed, Threshold::at_least(report.threshold), selection);
   }
 
