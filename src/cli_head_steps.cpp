@@ -11,10 +11,12 @@
 #include "head_pipeline.h"
 #include "mesh_render.h"
 
+#include <CGAL_Head_features/curvature/meyer_curvatures.h>
 #include <CGAL_Head_features/head/control_points.h>
 #include <CGAL_Head_features/head/landmarks.h>
 
 #include <iostream>
+#include <limits>
 
 namespace CGAL_Head_features {
 namespace cli {
@@ -126,15 +128,17 @@ int run_landmarks(const std::vector<std::string>& raw)
 {
   std::vector<Flag> flags{{"o", true, false, "output directory (created if needed)"},
                           {"regions", true, false, "regions.ply of `head_features areas` for this mesh (default: find the areas)"},
-                          {"features", true, false, "features.ply of `head_features features` for this mesh (default: find them)"},
+                          {"features", true, false, "features.ply of `head_features features` for this mesh: its feature vertices pick the control points "
+                                        "instead of |H| (as --config / --area-feature do with recipes)"},
                           {"quiet", false, false, "no progress and no summary"}};
   flags.insert(flags.end(), std::begin(feature_flags), std::end(feature_flags));
   const Arguments args(raw, flags);
   if(args.help_requested()) {
     std::cout << help_text("head_features landmarks IN -o OUTDIR [--regions REGIONS.ply] [--features FEATURES.ply] "
                            "[--config FILE] [--area-feature ...]",
-                           "Finds the control points of a head (seed 000 §3.4, §4.6) from the area features; writes "
-                           "landmarks.json, landmarks.pp, landmarks.csv and landmarks.png.",
+                           "Finds the control points of a head (seed 000 §3.4) as `auto` does (each area's feature vertices: |H| at least "
+                           "the area's mean), or from the per-area features of seed §4.5 with --features, --config or "
+                           "--area-feature; writes landmarks.json, landmarks.pp, landmarks.csv and landmarks.png.",
                            flags);
     return exit_ok;
   }
@@ -153,25 +157,31 @@ int run_landmarks(const std::vector<std::string>& raw)
   if(const auto file = args.get("features")) feature = read_feature_mask(*file, mesh);  // checked before the slow steps
   progress.step("areas");
   const Head_steps steps = head_steps(mesh, args.get("regions"), true);
-  if(feature.empty()) {
+  // measured on the sample heads: the §4.5 recipes' feature vertices give worse corners than |H| (mannequin-devil's
+  // inner eye corners 38-41 % IOD against 5-6 %), so they are used only when asked for
+  const bool from_features = !feature.empty() || args.has("config") || args.has("area-feature");
+  if(from_features && feature.empty()) {
     progress.step("features");
     feature = run_area_feature_step(mesh, steps.area_of_vertex, configuration).feature;
   }
   progress.step("control points");
-  // the 0/1 indicator's average over an area is its feature share, so "at or above the area's
-  // average" (the rule of find_control_points) picks exactly the feature vertices of each area
-  // that has some, and the whole area of one that has none
-  std::vector<double> indicator(feature.begin(), feature.end());
-  Control_point_options options;
-  options.feature_factor = 1;
-  Landmark_set landmarks = find_control_points(mesh, steps.frame.frame, steps.profile, steps.area_of_vertex, indicator, options);
+  Mesh::Property_map<Mesh::Vertex_index, Curvature_estimate<Kernel>> curvatures =
+      mesh.add_property_map<Mesh::Vertex_index, Curvature_estimate<Kernel>>("v:hf_landmark_curvature").first;
+  compute_meyer_curvatures(mesh, curvatures);
+  std::vector<double> mean(mesh.number_of_vertices(), std::numeric_limits<double>::quiet_NaN()), evaluation = mean;
+  for(auto v : mesh.vertices())
+    if(curvatures[v].is_valid()) mean[v.idx()] = curvatures[v].mean, evaluation[v.idx()] = std::abs(curvatures[v].mean);
+  mesh.remove_property_map(curvatures);
+  std::vector<std::pair<std::string, double>> timings;
+  Landmark_set landmarks = find_head_landmarks(mesh, steps.frame.frame, steps.profile, steps.area_of_vertex, mean, evaluation,
+                                               Control_point_options{}, from_features ? &feature : nullptr, timings);
   for(auto& l : landmarks.landmarks) l.vertex = file_vertex_of(read, l.vertex);
 
   progress.step("writing");
   const fs::path out = prepare_output_directory(*output, {input});
   const std::string mesh_name = fs::path(input).filename().string();
   const std::string units = "input units (head size " + internal::json_number(steps.frame.frame.scale) + ")";
-  const std::string source = args.has("features") ? "features file" : "area features";
+  const std::string source = args.has("features") ? "features file" : from_features ? "area features" : "mean curvature";
   write_file_atomically(out / "landmarks.json", [&](std::ostream& os) {
     write_landmarks_json(os, landmarks, {"\"units\": \"" + internal::json_escape(units) + "\"",
                                          "\"mesh\": \"" + internal::json_escape(mesh_name) + "\"",
@@ -181,7 +191,7 @@ int run_landmarks(const std::vector<std::string>& raw)
   write_file_atomically(out / "landmarks.csv", [&](std::ostream& os) { write_landmarks_csv(os, landmarks); }, false, {input});
   std::vector<render::Rgb> colours(mesh.number_of_vertices());
   for(std::size_t i = 0; i < colours.size(); ++i)
-    colours[i] = feature[i] ? render::Rgb{220, 30, 30}
+    colours[i] = from_features && feature[i] ? render::Rgb{220, 30, 30}
                             : steps.area_of_vertex[i] == no_area ? render::unlabelled_colour
                                                                  : render::categorical_colour(steps.area_of_vertex[i]);
   std::vector<render::Labelled_point> points;

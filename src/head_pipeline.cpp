@@ -9,6 +9,7 @@
 #include <CGAL_Head_features/curvature/meyer_curvatures.h>
 #include <CGAL_Head_features/io/scalar_export.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -105,19 +106,40 @@ Head_pipeline_result run_head_pipeline(const Mesh& mesh, const Head_pipeline_opt
   }
 
   if(options.find_landmarks) {
-    start = Clock::now();
-    std::vector<double> abs_mean(n, std::numeric_limits<double>::quiet_NaN()), mean = abs_mean;
+    std::vector<double> mean(n, std::numeric_limits<double>::quiet_NaN());
     for(auto v : work.vertices())
-      if(curvatures[v].is_valid()) mean[v.idx()] = curvatures[v].mean, abs_mean[v.idx()] = std::abs(curvatures[v].mean);
-    result.landmarks = find_control_points(work, frame, result.separation.profile, result.area_of_vertex, abs_mean, mean,
-                                           options.control_points);
-    result.timings.emplace_back("control_points", seconds_since(start));
-    start = Clock::now();
-    find_secondary_control_points(work, frame, result.separation.profile, result.area_of_vertex, result.evaluation,
-                                  result.landmarks);
-    result.timings.emplace_back("secondary_control_points", seconds_since(start));
+      if(curvatures[v].is_valid()) mean[v.idx()] = curvatures[v].mean;
+    result.landmarks = find_head_landmarks(mesh, frame, result.separation.profile, result.area_of_vertex, mean, result.evaluation,
+                                           options.control_points, nullptr, result.timings);
   }
   return result;
+}
+
+Landmark_set find_head_landmarks(const Mesh& mesh, const Head_frame& frame, const Face_profile& profile,
+                                 const std::vector<std::int32_t>& area_of_vertex, const std::vector<double>& mean_curvature,
+                                 const std::vector<double>& evaluation, const Control_point_options& options,
+                                 const std::vector<std::uint8_t>* feature_mask,
+                                 std::vector<std::pair<std::string, double>>& timings)
+{
+  auto start = Clock::now();
+  Landmark_set landmarks;
+  if(feature_mask) {
+    // the 0/1 indicator's average over an area is its feature share, so "at least the area's
+    // average" picks exactly the area's masked vertices (the whole area when none is masked)
+    Control_point_options masked = options;
+    masked.feature_factor = 1;
+    landmarks = find_control_points(mesh, frame, profile, area_of_vertex,
+                                    std::vector<double>(feature_mask->begin(), feature_mask->end()), mean_curvature, masked);
+  } else {
+    std::vector<double> abs_mean(mean_curvature.size());
+    std::transform(mean_curvature.begin(), mean_curvature.end(), abs_mean.begin(), [](double h) { return std::abs(h); });
+    landmarks = find_control_points(mesh, frame, profile, area_of_vertex, abs_mean, mean_curvature, options);
+  }
+  timings.emplace_back("control_points", seconds_since(start));
+  start = Clock::now();
+  find_secondary_control_points(mesh, frame, profile, area_of_vertex, evaluation, landmarks);
+  timings.emplace_back("secondary_control_points", seconds_since(start));
+  return landmarks;
 }
 
 std::int64_t file_vertex_of(const Read_report& read, std::int64_t v)

@@ -49,6 +49,18 @@ struct Head_pipeline_result {
 /// no head is found, returns after the frame step with `frame.found == false`.
 Head_pipeline_result run_head_pipeline(const Mesh& mesh, const Head_pipeline_options& options = {});
 
+/// finds the primary (`find_control_points()`) and secondary (`find_secondary_control_points()`)
+/// control points of a head whose frame, profile and areas are known; `mean_curvature` is the
+/// signed H per mesh vertex index (NaN where unknown), whose magnitude picks each area's feature
+/// vertices (those at least the area's mean), unless `feature_mask` (0/1 per vertex, e.g. the
+/// per-area features of seed 000 §4.5) is given: then an area's feature vertices are its masked
+/// ones. `evaluation` guides the lid and lip lines. Appends a timing per step to `timings`.
+Landmark_set find_head_landmarks(const Mesh& mesh, const Head_frame& frame, const Face_profile& profile,
+                                 const std::vector<std::int32_t>& area_of_vertex, const std::vector<double>& mean_curvature,
+                                 const std::vector<double>& evaluation, const Control_point_options& options,
+                                 const std::vector<std::uint8_t>* feature_mask,
+                                 std::vector<std::pair<std::string, double>>& timings);
+
 /// the file vertex index of mesh vertex `v` (`mesh_to_file`, or `v` itself when it is empty).
 std::int64_t file_vertex_of(const Read_report& read, std::int64_t v);
 

@@ -338,11 +338,15 @@ TEST(HeadFeaturesCli, FeaturesThenLandmarksFromTheFiles)
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(std::size_t(HF::parse_json(read_text(from_regions / "features.json")).member("features")->number), total);
 
-  // control points from the features file equal those the command computes itself
+  // control points from the features file equal those from the features the command computes itself
+  // with the seed recipes (an empty configuration)
   const fs::path marks = scratch() / "landmarks", marks_computed = scratch() / "landmarks_computed";
+  const fs::path empty_config = scratch() / "empty_config.json";
+  std::ofstream(empty_config) << R"({"areas": {}})";
   const Cli_run l = run_cli("landmarks " + sample_head().string() + " --features " + (out / "features.ply").string() + " -o " + marks.string());
   ASSERT_EQ(l.exit_code, 0) << l.err;
-  const Cli_run l2 = run_cli("landmarks " + sample_head().string() + " -o " + marks_computed.string() + " --quiet");
+  const Cli_run l2 = run_cli("landmarks " + sample_head().string() + " --config " + empty_config.string() + " -o " +
+                             marks_computed.string() + " --quiet");
   ASSERT_EQ(l2.exit_code, 0) << l2.err;
   for(const char* f : {"landmarks.json", "landmarks.pp", "landmarks.csv", "landmarks.png"}) EXPECT_TRUE(fs::exists(marks / f)) << f;
   const HF::Landmark_set set = HF::landmarks_from_json(HF::parse_json(read_text(marks / "landmarks.json")));
@@ -355,6 +359,19 @@ TEST(HeadFeaturesCli, FeaturesThenLandmarksFromTheFiles)
     EXPECT_EQ(set.landmarks[i].vertex, computed.landmarks[i].vertex) << set.landmarks[i].name;
   }
   EXPECT_NE(l.out.find("landmarks: " + std::to_string(set.landmarks.size()) + " found"), std::string::npos) << l.out;
+
+  // without features the step finds exactly the landmarks of `auto`
+  const fs::path marks_default = scratch() / "landmarks_default", whole = scratch() / "auto_for_landmarks";
+  ASSERT_EQ(run_cli("landmarks " + sample_head().string() + " -o " + marks_default.string() + " --quiet").exit_code, 0);
+  ASSERT_EQ(run_cli("auto " + sample_head().string() + " -o " + whole.string() + " --quiet").exit_code, 0);
+  const HF::Landmark_set step = HF::landmarks_from_json(HF::parse_json(read_text(marks_default / "landmarks.json")));
+  const HF::Landmark_set from_auto = HF::landmarks_from_json(HF::parse_json(read_text(whole / "landmarks.json")));
+  ASSERT_EQ(step.landmarks.size(), from_auto.landmarks.size());
+  EXPECT_GT(step.landmarks.size(), 40u) << "the secondary control points are part of the step";
+  for(std::size_t i = 0; i < step.landmarks.size(); ++i) {
+    EXPECT_EQ(step.landmarks[i].name, from_auto.landmarks[i].name);
+    EXPECT_EQ(step.landmarks[i].vertex, from_auto.landmarks[i].vertex) << step.landmarks[i].name;
+  }
 }
 
 TEST(HeadFeaturesCli, BadInputAndUsageExitCodes)
