@@ -193,8 +193,9 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
 // rings). The chin (20 %) and the mouth corners (44-53 %) move between the input and its Loop copy
 // with any k: the radius that the table's 5 rings mean on this head (0.25 head sizes, k = 10 on the
 // copy) merges the copy's areas and loses its ears, and 2 or 4 smoothing rings give the same
-// landmarks, so it is not the neighbourhood. The right ear is missing at the input (hair merges it),
-// the left ear only agrees input vs Loop (1-6 %). Bounds: the measured spreads with about 1.4x margin.
+// landmarks, so it is not the neighbourhood. The ears come from the shape of the head side (the ear
+// areas merge with the hair) at every resolution: tops within 9.8 % (left) and 12.5 % (right), the
+// left bottom within 5.5 %, the right bottom 27.6 % (its standing-out part runs into the jaw). Bounds: the measured spreads with about 1.4x margin.
 TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
 {
   if(!fs::exists(walt_path)) GTEST_SKIP() << walt_path << " is missing (/work/shared/data)";
