@@ -6,6 +6,7 @@
 #include "head_pipeline.h"
 #include "head_step_pictures.h"
 
+#include <charconv>
 #include <chrono>
 #include <iostream>
 
@@ -23,12 +24,17 @@ int head_command(const std::vector<std::string>& raw, const std::string& command
       {"frame", true, false, "auto (default): estimate the head frame"},
       {"separation", true, false, "nose_region (seed method 2, default) or distances (seed method 1)"},
       {"area-mode", true, false, "automatic (default: seed unless the head is detailed), seed (seed 000 §3.3 exactly) or detailed"},
+      {"k-rule", true, false, "rings of the area morphology: automatic (default: the seed's table inside 8,000-13,000 vertices, "
+                              "else a radius of 0.17 head sizes), seed_table or radius"},
+      {"k", true, false, "rings of the area morphology (overrides --k-rule)"},
+      {"final-dilation", true, false, "rings of the final dilation, or off (default: the same k)"},
       {"step-pictures", false, false, "also write steps_1_curvature.png ... steps_5_landmarks.png, one per pipeline step"},
       {"quiet", false, false, "no progress and no summary"}};
   const Arguments args(raw, flags);
   if(args.help_requested()) {
     std::cout << help_text("head_features " + command + " IN -o OUTDIR [--up AXIS --forward AXIS] [--frame auto] "
-                           "[--separation nose_region|distances] [--area-mode automatic|seed|detailed] [--quiet]",
+                           "[--separation nose_region|distances] [--area-mode automatic|seed|detailed] "
+                           "[--k-rule automatic|seed_table|radius] [--k N] [--final-dilation N|off] [--quiet]",
                            landmarks ? "Finds the important areas of a head (eyes, nose, lips, ears) and its control "
                                        "points; writes regions.ply/png, landmarks.json/pp/csv/png and report.json."
                                      : "Finds the important areas of a head (eyes, nose, lips, ears); writes "
@@ -61,6 +67,22 @@ int head_command(const std::vector<std::string>& raw, const std::string& command
   if(area_mode == "seed") options.areas.mode = Area_mode::seed;
   else if(area_mode == "detailed") options.areas.mode = Area_mode::detailed;
   else if(area_mode != "automatic") throw Usage_error(command + ": --area-mode must be automatic, seed or detailed");
+  const std::string k_rule = args.get_or("k-rule", "automatic");
+  if(k_rule == "seed_table") options.areas.neighbourhood = Area_neighbourhood::seed_table;
+  else if(k_rule == "radius") options.areas.neighbourhood = Area_neighbourhood::radius;
+  else if(k_rule != "automatic") throw Usage_error(command + ": --k-rule must be automatic, seed_table or radius");
+  auto rings = [&](const std::string& flag, const std::string& text) {
+    unsigned value = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if(error != std::errc() || end != text.data() + text.size() || value == 0 || value > 1000)
+      throw Usage_error(command + ": --" + flag + " must be a whole number of rings from 1 to 1000, not \"" + text + "\"");
+    return value;
+  };
+  if(const auto k = args.get("k")) options.areas.k = rings("k", *k);
+  if(const auto dilation = args.get("final-dilation")) {
+    if(*dilation == "off") options.areas.final_dilation = false;
+    else options.areas.final_dilation_k = rings("final-dilation", *dilation);
+  }
   options.find_landmarks = landmarks;
   options.find_features = landmarks;
 

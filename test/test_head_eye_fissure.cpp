@@ -169,11 +169,11 @@ TEST(EyeFissureHeads, MannequinDevilCorners)
   if(!fs::exists(path)) GTEST_SKIP() << path << " is missing (run ./setup.sh samples)";
   if(!ground_truth_present("mannequin-devil")) GTEST_SKIP() << "the ground truth in " << HF_SHARED_DATA_DIR << " is missing";
   const HF::Landmark_score score = score_head(path, "mannequin-devil");
-  // measured (fissure rule): corners 8.4 / 4.8 / 5.8 / 4.4 % IOD (right outer, right inner, left inner, left
-  // outer; the area rule gave 8.4 / 5.8 / 6.2 / 4.4). The 5 % goal is not reached: the right outer crease runs on
-  // past the canthus. The annotation's own uncertainty is 0.3 units (2.2 % IOD); the bound leaves ~1.5 % above
-  // the worst corner.
-  for(const char* name : corner_names) EXPECT_LT(nme_of(score, name), 0.10) << name;
+  // measured (fissure rule, factors 3 -> 1.5): corners 4.7 / 4.8 / 5.8 / 3.6 % IOD (right outer, right inner,
+  // left inner, left outer; the area rule gave 8.4 / 5.8 / 6.2 / 4.4, a fixed factor 1.5 gave 8.4 for the right
+  // outer corner, whose weaker crease runs on past the canthus). The 5 % goal is missed by the left inner corner.
+  // The annotation's own uncertainty is 0.3 units (2.2 % IOD); the bound leaves ~1.5 % above the worst corner.
+  for(const char* name : corner_names) EXPECT_LT(nme_of(score, name), 0.075) << name;
 }
 
 TEST(EyeFissureHeads, SfmReferenceEyesPresent)

@@ -152,10 +152,15 @@ TEST(HeadPipeline, MannequinLandmarks)
   EXPECT_LT(nme_of(s, "nose_tip"), 0.05);
   EXPECT_LT(nme_of(s, "nose_root"), 0.05);
   EXPECT_LT(nme_of(s, "chin"), 0.10);
+  // the eyes are sculpted shut: the corners are the ends of the palpebral fissure's crease
+  // (eye_fissure.h; measured 4.7 / 4.8 / 5.8 / 3.6 % IOD); the bar for corners is 10 %
   for(const char* name : {"right_eye_outer", "left_eye_outer", "right_eye_inner", "left_eye_inner"})
-    EXPECT_LT(nme_of(s, name), 0.12) << name;
+    EXPECT_LT(nme_of(s, name), 0.10) << name;
   for(const char* name : {"right_ear_top", "right_ear_bottom", "left_ear_top", "left_ear_bottom"})
     EXPECT_LT(nme_of(s, name), 0.15) << name;
+  // the bar: median over all 26 ground-truth landmarks (missing ones count as infinite)
+  // at most 5 % IOD; measured 4.85 % (6.0 before the fissure rule), a narrow pass
+  EXPECT_LE(s.median_nme_all, 0.05);
   // the mouth is open but not a hole and has no concave crease: the lip line's ends in the front
   // depth map give the corners (measured 6.5 / 5.5 % IOD)
   for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(nme_of(s, name), 0.10) << name;
@@ -260,6 +265,26 @@ TEST(HeadCli, AutoWritesAllOutputsAndSphereIsNoHead)
   EXPECT_EQ(report.member("important_areas")->member("k")->number, 5);
   EXPECT_EQ(report.member("important_areas")->member("mode")->string, "seed");
   EXPECT_EQ(run_cli("areas " + mannequin_path + " -o " + (dir / "bad_mode").string() + " --area-mode best", err), 1);
+
+  // the morphology's rings from the command line: an explicit k, the radius rule, no final dilation
+  const fs::path areas_out = dir / "areas_k3";
+  ASSERT_EQ(run_cli("areas " + mannequin_path + " -o " + areas_out.string() + " --k 3 --final-dilation off --quiet", err), 0) << err;
+  const HF::Json_value report_k3 = HF::parse_json(read_text(areas_out / "report.json"));
+  const HF::Json_value* areas_k3 = report_k3.member("important_areas");
+  ASSERT_NE(areas_k3, nullptr);
+  EXPECT_EQ(areas_k3->member("k")->number, 3);
+  EXPECT_EQ(areas_k3->member("k_rule")->string, "explicit");
+  EXPECT_EQ(areas_k3->member("final_dilation_k")->number, 0);
+  EXPECT_LT(areas_k3->member("selected")->number, report.member("important_areas")->member("selected")->number);
+  ASSERT_EQ(run_cli("areas " + mannequin_path + " -o " + areas_out.string() + " --k-rule radius --final-dilation 2 --quiet", err), 0) << err;
+  const HF::Json_value report_radius = HF::parse_json(read_text(areas_out / "report.json"));
+  const HF::Json_value* areas_radius = report_radius.member("important_areas");
+  ASSERT_NE(areas_radius, nullptr);
+  EXPECT_EQ(areas_radius->member("k_rule")->string, "radius");
+  EXPECT_EQ(areas_radius->member("k")->number, 5);  // 0.17 head sizes / 0.033 mean edge, the table's k here
+  EXPECT_EQ(areas_radius->member("final_dilation_k")->number, 2);
+  for(const char* bad : {"--k 0", "--k two", "--final-dilation -1", "--k-rule widest"})
+    EXPECT_EQ(run_cli("areas " + mannequin_path + " -o " + areas_out.string() + " " + bad, err), 1) << bad;
   const HF::Landmark_set written = HF::landmarks_from_json(HF::parse_json(read_text(out / "landmarks.json")));
   EXPECT_EQ(written.landmarks.size(), 53u);  // 13 primary + 40 secondary points
   EXPECT_EQ(run_cli("auto " + mannequin_path + " -o " + out.string() + " --up +z", err), 1);  // --forward missing

@@ -38,6 +38,12 @@ struct Eye_fissure_options {
   /// a crease vertex has k2 <= -crease_factor x the window's mean |H| (measured: 1.5 keeps the
   /// fissure of mannequin-devil and sfm_reference whole without merging it with the brow).
   double crease_factor = 1.5;
+  /// the search starts at this factor and lowers it by `crease_factor_step` down to `crease_factor`,
+  /// so the fissure is the most concave plausible crease: a low factor lets the crease run on past the
+  /// outer canthus on the sculpted mannequin-devil (measured: its right outer corner 8.4 % IOD at 1.5,
+  /// 4.7 % at 3; the smooth sfm_reference has a plausible crease only at 1.5).
+  double strongest_crease_factor = 3.0;
+  double crease_factor_step = 0.5;
   double link_distance = 0.15;       ///< crease vertices closer than this belong to one crease
   double min_length = 0.35;          ///< a plausible fissure spans at least this laterally ...
   double max_length = 1.2;           ///< ... and at most this
@@ -80,9 +86,10 @@ inline std::vector<std::vector<std::size_t>> single_linkage_clusters(const std::
 /// \ingroup HF_head
 /// finds the palpebral fissure of the eye `eye` (`right_eye`, +x of the head frame, or
 /// `left_eye`) as the widest plausible crease in the eye window: the window vertices with
-/// k2 <= -crease_factor x mean |H| (Meyer et al. 2003 at each window vertex) are chained into
-/// creases by gaps of at most `link_distance` L; a crease is plausible when its lateral span is
-/// within [min_length, max_length] L and its end-to-end line is no steeper than `max_slope`.
+/// k2 <= -f x mean |H| (Meyer et al. 2003 at each window vertex) are chained into creases by
+/// gaps of at most `link_distance` L; a crease is plausible when its lateral span is within
+/// [min_length, max_length] L and its end-to-end line is no steeper than `max_slope`. The factor
+/// f falls from `strongest_crease_factor` to `crease_factor`; the first f with a plausible crease wins.
 /// The corners are the crease vertices closest to (inner) and farthest from (outer) the midline.
 ///
 /// \param canonical the canonical position per vertex index
@@ -96,6 +103,7 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
   if(eye != right_eye && eye != left_eye) throw Invalid_input("find_eye_fissure: the eye must be right_eye or left_eye");
   if(canonical.size() != num_vertices(tm)) throw Invalid_input("find_eye_fissure: one canonical position per vertex expected");
   if(!(options.window_lateral > options.window_medial) || !(options.crease_factor > 0) || !(options.link_distance > 0) ||
+     !(options.strongest_crease_factor >= options.crease_factor) || !(options.crease_factor_step > 0) ||
      !(options.max_length > options.min_length) || !(options.max_slope > 0))
     throw Invalid_input("find_eye_fissure: inconsistent options");
   if(profile.nose_tip == Face_profile::no_vertex || profile.nose_root == Face_profile::no_vertex || !(profile.nose_length > 0)) {
@@ -129,37 +137,44 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
   }
   // a crease flatter than a tenth of the inverse nose length is no fissure: without this floor a flat
   // window (mean |H| ~ 0) would call its round-off noise a crease
-  const double threshold = -options.crease_factor * std::max(abs_mean_sum / double(window.size()), 0.1 / L);
-  std::vector<std::size_t> crease_vertices;
-  for(std::size_t k = 0; k < window.size(); ++k)
-    if(min_curvature[k] <= threshold) crease_vertices.push_back(window[k]);
+  const double scale_of_h = std::max(abs_mean_sum / double(window.size()), 0.1 / L);
+  std::string rejected;
+  // the factors are counted, not accumulated, so that the weakest one is reached exactly
+  const std::size_t steps = std::size_t(std::floor((options.strongest_crease_factor - options.crease_factor) / options.crease_factor_step + 1e-9));
+  for(std::size_t step = 0; step <= steps && !fissure.found(); ++step) {
+    const double factor = step == steps ? options.crease_factor : options.strongest_crease_factor - double(step) * options.crease_factor_step;
+    const double threshold = -factor * scale_of_h;
+    std::vector<std::size_t> crease_vertices;
+    for(std::size_t k = 0; k < window.size(); ++k)
+      if(min_curvature[k] <= threshold) crease_vertices.push_back(window[k]);
 
-  double best_span = 0, widest_rejected = -1;
-  std::string rejected = "no concave crease in the eye window";
-  for(auto& cluster : internal::single_linkage_clusters(canonical, crease_vertices, options.link_distance * L)) {
-    std::size_t inner = cluster.front(), outer = cluster.front();
-    for(std::size_t i : cluster) {
-      if(lateral(canonical[i]) < lateral(canonical[inner])) inner = i;
-      if(lateral(canonical[i]) > lateral(canonical[outer])) outer = i;
-    }
-    const double span = lateral(canonical[outer]) - lateral(canonical[inner]);
-    const double rise = std::abs(canonical[outer].z() - canonical[inner].z());
-    if(span < options.min_length * L || span > options.max_length * L || rise > options.max_slope * span) {
-      if(span <= widest_rejected) continue;
-      widest_rejected = span;
-      if(rise > options.max_slope * span) {
-        rejected = "the widest concave crease in the eye window is too steep for a fissure";
+    double best_span = 0, widest_rejected = -1;
+    rejected = "no concave crease in the eye window";
+    for(auto& cluster : internal::single_linkage_clusters(canonical, crease_vertices, options.link_distance * L)) {
+      std::size_t inner = cluster.front(), outer = cluster.front();
+      for(std::size_t i : cluster) {
+        if(lateral(canonical[i]) < lateral(canonical[inner])) inner = i;
+        if(lateral(canonical[i]) > lateral(canonical[outer])) outer = i;
+      }
+      const double span = lateral(canonical[outer]) - lateral(canonical[inner]);
+      const double rise = std::abs(canonical[outer].z() - canonical[inner].z());
+      if(span < options.min_length * L || span > options.max_length * L || rise > options.max_slope * span) {
+        if(span <= widest_rejected) continue;
+        widest_rejected = span;
+        if(rise > options.max_slope * span) {
+          rejected = "the widest concave crease in the eye window is too steep for a fissure";
+          continue;
+        }
+        rejected = "the widest concave crease in the eye window spans " + std::to_string(span / L) + " nose lengths (" +
+                   std::to_string(options.min_length) + " to " + std::to_string(options.max_length) + " expected)";
         continue;
       }
-      rejected = "the widest concave crease in the eye window spans " + std::to_string(span / L) + " nose lengths (" +
-                 std::to_string(options.min_length) + " to " + std::to_string(options.max_length) + " expected)";
-      continue;
-    }
-    if(span > best_span) {
-      best_span = span;
-      fissure.inner = inner;
-      fissure.outer = outer;
-      fissure.crease = std::move(cluster);
+      if(span > best_span) {
+        best_span = span;
+        fissure.inner = inner;
+        fissure.outer = outer;
+        fissure.crease = std::move(cluster);
+      }
     }
   }
   if(!fissure.found()) fissure.problem = rejected;
