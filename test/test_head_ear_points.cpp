@@ -2,6 +2,7 @@
 #include <CGAL_Head_features/head/ear_points.h>
 
 #include "head_pipeline.h"
+#include "support/landmark_truth.h"
 
 #include <CGAL_Head_features/study/analytic_surfaces.h>
 
@@ -170,11 +171,7 @@ Real_head run_real_head(const fs::path& mesh_path, const std::string& stem)
   return head;
 }
 
-double nme_of(const HF::Landmark_score& score, const std::string& name)
-{
-  const HF::Landmark_error* e = score.find(name);
-  return e && !e->missing ? e->nme : std::numeric_limits<double>::infinity();
-}
+using hf_test::nme_of;
 
 } // namespace
 

@@ -4,6 +4,7 @@
 #include <CGAL_Head_features/head/landmark_scoring.h>
 
 #include "head_pipeline.h"
+#include "support/landmark_truth.h"
 
 #include <gtest/gtest.h>
 
@@ -119,14 +120,6 @@ TEST(EyeFissure, FlatFaceHasNoFissure)
   EXPECT_FALSE(fissure.problem.empty());
 }
 
-std::string read_text(const fs::path& path)
-{
-  std::ifstream is(path);
-  std::stringstream buffer;
-  buffer << is.rdbuf();
-  return buffer.str();
-}
-
 // the pipeline's landmarks on a real head scored against its ground truth, eye errors printed
 HF::Landmark_score score_head(const fs::path& mesh_path, const std::string& stem)
 {
@@ -134,8 +127,7 @@ HF::Landmark_score score_head(const fs::path& mesh_path, const std::string& stem
   HF::read_triangle_mesh(mesh_path, mesh);
   const HF::Head_pipeline_result result = HF::run_head_pipeline(mesh);
   EXPECT_TRUE(result.frame.found) << result.frame.reason;
-  const HF::Landmark_set gt =
-      HF::landmarks_from_json(HF::parse_json(read_text(fs::path(HF_SHARED_DATA_DIR) / (stem + ".landmarks.json"))));
+  const HF::Landmark_set gt = hf_test::ground_truth(stem);
   const HF::Landmark_score score = HF::score_landmarks(gt, result.landmarks);
   std::printf("== %s (IOD %g): median %.2f %% IOD, < 5 %%: %.0f %%, < 10 %%: %.0f %%\n", stem.c_str(), score.iod,
               100 * score.median_nme_all, 100 * score.share_below_5_percent, 100 * score.share_below_10_percent);
@@ -147,21 +139,14 @@ HF::Landmark_score score_head(const fs::path& mesh_path, const std::string& stem
   return score;
 }
 
-double nme_of(const HF::Landmark_score& score, const std::string& name)
-{
-  const HF::Landmark_error* e = score.find(name);
-  return e && !e->missing ? e->nme : std::numeric_limits<double>::infinity();
-}
+using hf_test::nme_of;
 
 const char* const corner_names[] = {"right_eye_outer", "right_eye_inner", "left_eye_inner", "left_eye_outer"};
 const char* const lid_names[] = {"right_eye_upper_lid_outer", "right_eye_upper_lid_inner", "right_eye_lower_lid_outer",
                                  "right_eye_lower_lid_inner", "left_eye_upper_lid_outer",  "left_eye_upper_lid_inner",
                                  "left_eye_lower_lid_outer",  "left_eye_lower_lid_inner"};
 
-bool ground_truth_present(const std::string& stem)
-{
-  return fs::exists(fs::path(HF_SHARED_DATA_DIR) / (stem + ".landmarks.json"));
-}
+using hf_test::ground_truth_present;
 
 TEST(EyeFissureHeads, MannequinDevilCorners)
 {

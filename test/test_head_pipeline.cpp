@@ -1,5 +1,6 @@
 // Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
 #include "head_pipeline.h"
+#include "support/landmark_truth.h"
 
 #include <CGAL_Head_features/study/analytic_surfaces.h>
 
@@ -47,10 +48,7 @@ Head_run run_on(const fs::path& path)
   return run;
 }
 
-HF::Landmark_set ground_truth(const std::string& stem)
-{
-  return HF::landmarks_from_json(HF::parse_json(read_text(fs::path(HF_SHARED_DATA_DIR) / (stem + ".landmarks.json"))));
-}
+using hf_test::ground_truth;
 
 HF::Landmark_score score_and_print(const std::string& title, const HF::Landmark_set& gt, const HF::Landmark_set& predicted)
 {
@@ -63,11 +61,7 @@ HF::Landmark_score score_and_print(const std::string& title, const HF::Landmark_
   return score;
 }
 
-double nme_of(const HF::Landmark_score& score, const std::string& name)
-{
-  const HF::Landmark_error* e = score.find(name);
-  return e && !e->missing ? e->nme : std::numeric_limits<double>::infinity();
-}
+using hf_test::nme_of;
 
 bool has_missing(const HF::Landmark_set& set, const std::string& name)
 {

@@ -2,6 +2,7 @@
 #include <CGAL_Head_features/head/secondary_control_points.h>
 
 #include "head_pipeline.h"
+#include "support/landmark_truth.h"
 
 #include <gtest/gtest.h>
 
@@ -114,14 +115,6 @@ void expect_lid_points_follow_the_definition(const Flat_eye& e, const HF::Landma
   }
 }
 
-std::string read_text(const fs::path& path)
-{
-  std::ifstream is(path);
-  std::stringstream buffer;
-  buffer << is.rdbuf();
-  return buffer.str();
-}
-
 struct Scored_head {
   HF::Landmark_set predicted;
   HF::Landmark_score score;
@@ -139,8 +132,7 @@ Scored_head score_secondary(const fs::path& mesh_path, const std::string& stem)
   out.predicted = result.landmarks;
   HF::find_secondary_control_points(mesh, result.frame.frame, result.separation.profile, result.area_of_vertex,
                                     result.evaluation, out.predicted);
-  const HF::Landmark_set gt =
-      HF::landmarks_from_json(HF::parse_json(read_text(fs::path(HF_SHARED_DATA_DIR) / (stem + ".landmarks.json"))));
+  const HF::Landmark_set gt = hf_test::ground_truth(stem);
   out.score = HF::score_landmarks(gt, out.predicted);
   const std::vector<std::string> ours = HF::secondary_control_point_names();
   std::cout << "== " << stem << ": secondary landmarks (IOD " << out.score.iod << ")\n";
@@ -154,11 +146,7 @@ Scored_head score_secondary(const fs::path& mesh_path, const std::string& stem)
   return out;
 }
 
-double nme_of(const HF::Landmark_score& score, const std::string& name)
-{
-  const HF::Landmark_error* e = score.find(name);
-  return e && !e->missing ? e->nme : std::numeric_limits<double>::infinity();
-}
+using hf_test::nme_of;
 
 void expect_each_name_once(const HF::Landmark_set& set)
 {
