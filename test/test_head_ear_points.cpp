@@ -126,14 +126,6 @@ TEST(EarPoints, MissingProfileOrBadOptions)
 
 namespace {
 
-std::string read_text(const fs::path& path)
-{
-  std::ifstream is(path);
-  std::stringstream buffer;
-  buffer << is.rdbuf();
-  return buffer.str();
-}
-
 struct Real_head {
   Mesh mesh;
   HF::Head_pipeline_result result;
@@ -145,12 +137,11 @@ struct Real_head {
 Real_head run_real_head(const fs::path& mesh_path, const std::string& stem)
 {
   Real_head head;
-  const fs::path truth_path = fs::path(HF_SHARED_DATA_DIR) / (stem + ".landmarks.json");
-  if(!fs::exists(mesh_path) || !fs::exists(truth_path)) return head;
+  if(!fs::exists(mesh_path) || !hf_test::ground_truth_present(stem)) return head;
   head.available = true;
   HF::read_triangle_mesh(mesh_path, head.mesh);
   head.result = HF::run_head_pipeline(head.mesh);
-  head.truth = HF::landmarks_from_json(HF::parse_json(read_text(truth_path)));
+  head.truth = hf_test::ground_truth(stem);
   head.score = HF::score_landmarks(head.truth, head.result.landmarks);
   const HF::Head_frame& frame = head.result.frame.frame;
   const HF::Face_profile& profile = head.result.separation.profile;

@@ -5,6 +5,7 @@
 #include "head_pipeline.h"
 #include "head_step_pictures.h"
 #include "raster_image.h"
+#include "support/landmark_truth.h"
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
@@ -32,19 +33,10 @@ const fs::path mannequin_path = fs::path(HF_SAMPLES_DIR) / "mannequin-devil.off"
 const fs::path walt_path = fs::path(HF_SHARED_DATA_DIR) / "WaltHead.obj";
 const fs::path sfm_path = fs::path(HF_SHARED_DATA_DIR) / "sfm_reference.obj";
 
-std::string read_text(const fs::path& path)
-{
-  std::ifstream is(path);
-  std::stringstream buffer;
-  buffer << is.rdbuf();
-  return buffer.str();
-}
-
 // the scorer's IOD: the distance between the ground-truth outer eye corners
 double ground_truth_iod(const std::string& stem)
 {
-  const HF::Landmark_set gt =
-      HF::landmarks_from_json(HF::parse_json(read_text(fs::path(HF_SHARED_DATA_DIR) / (stem + ".landmarks.json"))));
+  const HF::Landmark_set gt = hf_test::ground_truth(stem);
   const HF::Landmark* right = gt.find("right_eye_outer");
   const HF::Landmark* left = gt.find("left_eye_outer");
   if(!right || !left) return 0;
@@ -170,7 +162,7 @@ Mesh rotated_scaled_translated(Mesh mesh)
 TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
 {
   if(!fs::exists(mannequin_path)) GTEST_SKIP() << mannequin_path << " is missing (run ./setup.sh samples)";
-  if(!fs::exists(fs::path(HF_SHARED_DATA_DIR) / "mannequin-devil.landmarks.json"))
+  if(!hf_test::ground_truth_present("mannequin-devil"))
     GTEST_SKIP() << "mannequin-devil.landmarks.json is missing (/work/shared/data): no IOD to measure in";
   const double iod = ground_truth_iod("mannequin-devil");
   ASSERT_GT(iod, 0);
