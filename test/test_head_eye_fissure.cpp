@@ -29,11 +29,17 @@ struct Grooved_face {
   std::vector<Eigen::Vector3d> canonical;
   HF::Face_profile profile;
   double h = 0.02, centre = 0.7, half = 0.3, z0 = -0.1, w0 = 0.06, slope = 1.0;
+  // an optional second, shallower groove of constant half width from `spur_from` to `spur_to` (x, z),
+  // as the concave side wall of a coarse nose can continue the fissure downwards at its inner end
+  bool spur = false;
+  Eigen::Vector2d spur_from{0.42, -0.16}, spur_to{0.37, -0.4};
+  double spur_half_width = 0.03, spur_slope = 0.5;
 };
 
-Grooved_face make_grooved_face()
+Grooved_face make_grooved_face(bool spur = false)
 {
   Grooved_face g;
+  g.spur = spur;
   const int nx = 81, nz = 66;  // x in [0, 1.6], z in [-0.8, 0.5]
   std::vector<Mesh::Vertex_index> grid;
   for(int i = 0; i < nx; ++i)
@@ -41,7 +47,13 @@ Grooved_face make_grooved_face()
       const double x = i * g.h, z = -0.8 + k * g.h;
       const double u = (x - g.centre) / g.half;
       const double w = u * u < 1 ? g.w0 * std::sqrt(1 - u * u) : 0;
-      const double y = -g.slope * std::max(0.0, w - std::abs(z - g.z0));
+      double depth = std::max(0.0, w - std::abs(z - g.z0));
+      if(g.spur) {
+        const Eigen::Vector2d p(x, z), d = g.spur_to - g.spur_from;
+        const double t = std::clamp((p - g.spur_from).dot(d) / d.squaredNorm(), 0.0, 1.0);
+        depth = std::max(depth, g.spur_slope / g.slope * (g.spur_half_width - (p - (g.spur_from + t * d)).norm()));
+      }
+      const double y = -g.slope * depth;
       grid.push_back(g.mesh.add_vertex(Mesh::Point(x, y, z)));
       g.canonical.emplace_back(x, y, z);
     }
@@ -72,6 +84,25 @@ TEST(EyeFissure, GrooveEndsAreTheCorners)
   EXPECT_NEAR(g.canonical[fissure.outer].x(), g.centre + g.half, diagonal);
   EXPECT_NEAR(g.canonical[fissure.inner].z(), g.z0, diagonal);
   EXPECT_NEAR(g.canonical[fissure.outer].z(), g.z0, diagonal);
+}
+
+TEST(EyeFissure, SpurBelowTheInnerEndIsNotTheCorner)
+{
+  // the spur runs from near the inner end of the fissure down and medially, so its lowest vertices
+  // are the crease's most medial ones; the corner is the fissure's end all the same
+  const Grooved_face g = make_grooved_face(true);
+  const HF::Eye_fissure fissure = HF::find_eye_fissure(g.mesh, g.canonical, g.profile, HF::right_eye);
+  ASSERT_TRUE(fissure.found()) << fissure.problem;
+  const double diagonal = std::sqrt(2.0) * g.h;
+  EXPECT_NEAR(g.canonical[fissure.inner].x(), g.centre - g.half, 2 * diagonal);
+  EXPECT_NEAR(g.canonical[fissure.inner].z(), g.z0, 2 * diagonal);
+  EXPECT_NEAR(g.canonical[fissure.outer].x(), g.centre + g.half, diagonal);
+  // with a band wide enough to hold the whole spur, its medial end would be taken
+  HF::Eye_fissure_options no_band;
+  no_band.band_half_width = 10;
+  const HF::Eye_fissure unbanded = HF::find_eye_fissure(g.mesh, g.canonical, g.profile, HF::right_eye, no_band);
+  ASSERT_TRUE(unbanded.found()) << unbanded.problem;
+  EXPECT_LT(g.canonical[unbanded.inner].z(), g.z0 - 0.2);
 }
 
 TEST(EyeFissure, MirroredGrooveIsTheLeftEye)
@@ -161,17 +192,18 @@ TEST(EyeFissureHeads, MannequinDevilCorners)
   for(const char* name : corner_names) EXPECT_LT(nme_of(score, name), 0.075) << name;
 }
 
-TEST(EyeFissureHeads, SfmReferenceEyesPresent)
+TEST(EyeFissureHeads, SfmReferenceCorners)
 {
   const fs::path path = fs::path(HF_SHARED_DATA_DIR) / "sfm_reference.obj";
   if(!fs::exists(path) || !ground_truth_present("sfm_reference")) GTEST_SKIP() << path << " or its ground truth is missing";
   const HF::Landmark_score score = score_head(path, "sfm_reference");
-  // before the fissure rule no eye was found at all (all 12 missing). Measured: lids 5.1-8.9 % IOD (feature-line
-  // margins between the fissure's ends), corners 7.5 (outer) and 11.5 % IOD (inner, the crease reaching the
-  // window's medial edge at 0.3 nose lengths); the mesh is exactly symmetric, so both sides measure the same.
-  // Bounds ~2.5 % above the measured values (the 10 % goal for the inner corners is not reached).
-  for(const char* name : lid_names) EXPECT_LT(nme_of(score, name), 0.115) << name;
-  for(const char* name : corner_names) EXPECT_LT(nme_of(score, name), 0.14) << name;
+  // before the fissure rule no eye was found at all (all 12 missing). Measured: inner corners 0.0 % IOD, outer
+  // 7.5 (the crease stops one vertex short of the canthus), lids 0.0-5.1 (feature-line margins between the
+  // corners); the mesh is exactly symmetric, so both sides measure the same. Without the band around the
+  // crease's line the inner corners were 11.5 % off, on the nose's side wall. The edges here are ~5 % IOD
+  // long: the corners are held to the 10 %, the lids to half an edge above the worst one.
+  for(const char* name : lid_names) EXPECT_LT(nme_of(score, name), 0.075) << name;
+  for(const char* name : corner_names) EXPECT_LT(nme_of(score, name), 0.10) << name;
 }
 
 TEST(EyeFissureHeads, WaltHeadKeepsTheOpeningRule)

@@ -202,6 +202,11 @@ TEST(HeadPipeline, FaceOnlyScanReportsEarsMissing)
   // the open mouth is a boundary loop across the midline (its outer rim is far too wide to be
   // taken for a feature); the ground-truth corners are its ends (measured 0.00 % IOD)
   for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(nme_of(s, name), 0.05) << name;
+  // the bars over the 20 ground-truth landmarks: every eye corner <= 10 % IOD (measured 0.0 inner,
+  // 7.5 outer) and the median <= 5 % (measured 3.9; the nostrils, 11.9, are the worst)
+  for(const char* name : {"right_eye_outer", "right_eye_inner", "left_eye_inner", "left_eye_outer"})
+    EXPECT_LT(nme_of(s, name), 0.10) << name;
+  EXPECT_LE(s.median_nme_all, 0.05);
   for(const char* name : {"right_ear_top", "right_ear_bottom", "left_ear_top", "left_ear_bottom"}) {
     EXPECT_TRUE(has_missing(run.in_file, name)) << name;
     EXPECT_EQ(run.in_file.find(name), nullptr) << name;

@@ -45,6 +45,13 @@ struct Eye_fissure_options {
   double strongest_crease_factor = 3.0;
   double crease_factor_step = 0.5;
   double link_distance = 0.15;       ///< crease vertices closer than this belong to one crease
+  /// the corners are the lateral ends of the crease vertices within this height of the crease's
+  /// median height (weighted by -k2): half the open eye's fissure height (Farkas: ~10 mm, 0.2 L).
+  /// On a coarse face the crease also covers the nose's side wall below the inner canthus. Measured on
+  /// sfm_reference's inner corners: 11.5 % IOD with no band, 10.4 at 0.12-0.2, 0.0 at 0.08-0.1, 5.8 at
+  /// 0.06; mannequin-devil's corners are the same from 0.08 up. The canthal tilt, ~5 degrees, raises
+  /// the ends of a 0.6 L fissure only ~0.03 L.
+  double band_half_width = 0.1;
   double min_length = 0.35;          ///< a plausible fissure spans at least this laterally ...
   double max_length = 1.2;           ///< ... and at most this
   double max_slope = 0.6;            ///< |dz / dx| of its end-to-end line (~31 degrees)
@@ -90,7 +97,8 @@ inline std::vector<std::vector<std::size_t>> single_linkage_clusters(const std::
 /// gaps of at most `link_distance` L; a crease is plausible when its lateral span is within
 /// [min_length, max_length] L and its end-to-end line is no steeper than `max_slope`. The factor
 /// f falls from `strongest_crease_factor` to `crease_factor`; the first f with a plausible crease wins.
-/// The corners are the crease vertices closest to (inner) and farthest from (outer) the midline.
+/// The corners are the crease vertices closest to (inner) and farthest from (outer) the midline
+/// among those within `band_half_width` L of the crease's concavity-weighted median height.
 ///
 /// \param canonical the canonical position per vertex index
 /// \param profile the midline profile; without nose tip, root and length no window can be placed
@@ -103,7 +111,7 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
   if(eye != right_eye && eye != left_eye) throw Invalid_input("find_eye_fissure: the eye must be right_eye or left_eye");
   if(canonical.size() != num_vertices(tm)) throw Invalid_input("find_eye_fissure: one canonical position per vertex expected");
   if(!(options.window_lateral > options.window_medial) || !(options.crease_factor > 0) || !(options.link_distance > 0) ||
-     !(options.strongest_crease_factor >= options.crease_factor) || !(options.crease_factor_step > 0) ||
+     !(options.band_half_width > 0) || !(options.strongest_crease_factor >= options.crease_factor) || !(options.crease_factor_step > 0) ||
      !(options.max_length > options.min_length) || !(options.max_slope > 0))
     throw Invalid_input("find_eye_fissure: inconsistent options");
   if(profile.nose_tip == Face_profile::no_vertex || profile.nose_root == Face_profile::no_vertex || !(profile.nose_length > 0)) {
@@ -117,6 +125,7 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
 
   std::vector<std::size_t> window;
   std::vector<double> min_curvature;
+  std::vector<double> min_curvature_of_vertex(canonical.size(), 0);
   double abs_mean_sum = 0;
   for(auto v : vertices(tm)) {
     const std::size_t i = get(index, v);
@@ -129,6 +138,7 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
     if(!estimate.is_valid()) continue;
     window.push_back(i);
     min_curvature.push_back(CGAL::to_double(estimate.k2));
+    min_curvature_of_vertex[i] = min_curvature.back();
     abs_mean_sum += std::abs(CGAL::to_double(estimate.mean));
   }
   if(window.empty()) {
@@ -138,6 +148,28 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
   // a crease flatter than a tenth of the inverse nose length is no fissure: without this floor a flat
   // window (mean |H| ~ 0) would call its round-off noise a crease
   const double scale_of_h = std::max(abs_mean_sum / double(window.size()), 0.1 / L);
+  // the lateral ends of the crease vertices within the band around the crease's concavity-weighted
+  // median height; a median, unlike a fitted line, is not tilted by a spur hanging off one end
+  auto crease_ends = [&](const std::vector<std::size_t>& cluster) {
+    std::vector<std::pair<double, double>> height_weight;
+    double total = 0;
+    for(std::size_t i : cluster) height_weight.emplace_back(canonical[i].z(), -min_curvature_of_vertex[i]), total += height_weight.back().second;
+    std::sort(height_weight.begin(), height_weight.end());
+    double median = height_weight.front().first, below = 0;
+    for(const auto& [z, w] : height_weight)
+      if((below += w) >= total / 2) {
+        median = z;
+        break;
+      }
+    std::size_t inner = Face_profile::no_vertex, outer = Face_profile::no_vertex;
+    for(std::size_t i : cluster) {
+      if(std::abs(canonical[i].z() - median) > options.band_half_width * L) continue;
+      const double d = lateral(canonical[i]);
+      if(inner == Face_profile::no_vertex || d < lateral(canonical[inner])) inner = i;
+      if(outer == Face_profile::no_vertex || d > lateral(canonical[outer])) outer = i;
+    }
+    return std::pair{inner, outer};
+  };
   std::string rejected;
   // the factors are counted, not accumulated, so that the weakest one is reached exactly
   const std::size_t steps = std::size_t(std::floor((options.strongest_crease_factor - options.crease_factor) / options.crease_factor_step + 1e-9));
@@ -151,11 +183,8 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
     double best_span = 0, widest_rejected = -1;
     rejected = "no concave crease in the eye window";
     for(auto& cluster : internal::single_linkage_clusters(canonical, crease_vertices, options.link_distance * L)) {
-      std::size_t inner = cluster.front(), outer = cluster.front();
-      for(std::size_t i : cluster) {
-        if(lateral(canonical[i]) < lateral(canonical[inner])) inner = i;
-        if(lateral(canonical[i]) > lateral(canonical[outer])) outer = i;
-      }
+      const auto [inner, outer] = crease_ends(cluster);
+      if(inner == Face_profile::no_vertex) continue;
       const double span = lateral(canonical[outer]) - lateral(canonical[inner]);
       const double rise = std::abs(canonical[outer].z() - canonical[inner].z());
       if(span < options.min_length * L || span > options.max_length * L || rise > options.max_slope * span) {
