@@ -12,6 +12,8 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -187,6 +189,48 @@ TEST(HeadPipeline, WaltHeadEyeAndMouthCornersFromOpenings)
                           "left_mouth_corner"})
     EXPECT_LT(nme_of(s, name), 0.05) << name;
   EXPECT_LT(nme_of(s, "right_ear_top"), 0.06);
+}
+
+// a midline profile sampled every 0.005 along z (canonical: +y forward, +z up) from `front(z)`,
+// where it is finite; the nose tip at z = 0 (y = 0), the sellion valley 1 above it, so L = 1
+std::vector<Eigen::Vector3d> midline_profile(const std::function<double(double)>& front_below_tip)
+{
+  std::vector<Eigen::Vector3d> points{Eigen::Vector3d::Zero()};
+  for(int k = 1; k <= 300; ++k) {  // forehead: down to the sellion at z = 1, then up
+    const double z = 0.005 * k;
+    points.emplace_back(0, z <= 1 ? -0.5 * z : -0.5 + 0.6 * (z - 1), z);
+  }
+  for(int k = 1; k <= 160; ++k) {
+    const double z = -0.005 * k;
+    if(const double y = front_below_tip(z); std::isfinite(y)) points.emplace_back(0, y, z);
+  }
+  return points;
+}
+
+// the columella recedes steeply to z = -0.2, then the lip recedes slowly and never comes forward
+// again: no valley, so the base is the corner behind the front hull
+TEST(FaceProfile, NoseBaseIsTheCornerWhenTheLipDoesNotRiseAgain)
+{
+  const auto points = midline_profile([](double z) { return z >= -0.2 ? 2 * z : -0.4 + 0.1 * (z + 0.2); });
+  const HF::Face_profile profile = HF::find_face_profile(points, 0, 2.0, 0.02);
+  ASSERT_NE(profile.nose_base, HF::Face_profile::no_vertex);
+  EXPECT_NEAR(profile.nose_length, 1.0, 0.03);
+  EXPECT_NEAR(profile.base.z(), -0.2, 0.03);
+}
+
+// as above, then the upper lip comes forward to z = -0.3 and the open mouth (no vertices) leaves a gap
+// down to z = -0.45, whose inside (y = -0.9) is the deepest valley: the base stays above the gap
+TEST(FaceProfile, NoseBaseIsAboveTheMouthGap)
+{
+  const auto points = midline_profile([](double z) {
+    if(z >= -0.2) return 2 * z;
+    if(z >= -0.3) return -0.4 + (-0.2 - z);
+    if(z > -0.45) return std::numeric_limits<double>::quiet_NaN();
+    return z > -0.55 ? -0.9 : -0.35;
+  });
+  const HF::Face_profile profile = HF::find_face_profile(points, 0, 2.0, 0.02);
+  ASSERT_NE(profile.nose_base, HF::Face_profile::no_vertex);
+  EXPECT_NEAR(profile.base.z(), -0.2, 0.03);
 }
 
 // the SFM reference face: a face only, 845 vertices; the nose tip and the chin hold, the ears must

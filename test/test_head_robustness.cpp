@@ -148,17 +148,18 @@ Mesh rotated_scaled_translated(Mesh mesh)
 
 } // namespace
 
-// The bar is 5 % IOD between resolutions. The areas' k now follows a radius outside the
-// seed's tested 8k-13k vertices (important_areas.h): 5 rings (seed table) on the 13k input, 10 on
-// its 52k Loop copy and 4 on the 6.9k isotropic copy (1.4x longer edges; the table gave it 5), so
-// the morphology reaches 0.17 head sizes at every resolution. Measured (mannequin-devil, IOD 13.39):
-// the nose tip holds (max 3.6 %), the nose root nearly (8.1 %); input vs Loop keeps all landmarks,
-// and eye corners, mouth corners, chin and right ear within 3 % (inner eye corners 0.8-1.5 %), the
-// left ear 12-19 %. The isotropic copy still misses the bar (outer eye corners 13 %, inner 6-18 %,
-// mouth corners 40 %, ears and chin lost) with k = 4 as with k = 5: the seed's vertex-average
-// threshold keeps 29 % of its uniform surface against 17 % of the input, whose small triangles sit
-// on its sculpted detail, so the areas merge whatever the ring count (an area-weighted average
-// turns the input itself "detailed"). Bounds: the measured spreads with about 1.4x margin.
+// The bar is 5 % IOD between resolutions. The areas' k follows a radius outside the seed's
+// tested 8k-13k vertices (important_areas.h): 5 rings (seed table) on the 13k input, 10 on its 52k
+// Loop copy and 4 on the 6.9k isotropic copy (1.4x longer edges), so the morphology reaches 0.17 head
+// sizes at every resolution. Measured (mannequin-devil, IOD 13.39): nose tip 3.6 %, chin 3.4 %, right
+// ear bottom 4.9 %, nose root 8.1 %; input vs Loop keeps all landmarks, eye and mouth corners within
+// 6.3 %. The isotropic copy's profile has no valley under the nose (its lip does not rise again at
+// that sampling), so its nose base is the corner behind the profile's front hull (area_separation.h):
+// with it the chin and the four ears are found there (they were missing), the ears within 3.5-22 %.
+// That copy still misses the bar elsewhere: eye corners 6-16 %, mouth corners 27-31 % (its lip line
+// stops near the midline), its upper and lower lip points missing. The seed's vertex-average
+// threshold keeps 22 % of its uniform surface's vertices against 14 % of the input's, whose small
+// triangles sit on the sculpted detail. Bounds: the measured spreads with about 1.4x margin.
 TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
 {
   if(!fs::exists(mannequin_path)) GTEST_SKIP() << mannequin_path << " is missing (run ./setup.sh samples)";
@@ -171,6 +172,10 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   const auto spread = print_resolution_table("mannequin-devil", runs, iod, not_everywhere);
   EXPECT_LT(spread_of(spread, "nose_tip"), 0.05);
   EXPECT_LT(spread_of(spread, "nose_root"), 0.12);
+  EXPECT_LT(spread_of(spread, "chin"), 0.05);
+  for(const char* name : {"right_ear_top", "right_ear_bottom", "left_ear_top", "left_ear_bottom"})
+    EXPECT_LT(spread_of(spread, name), 0.30) << name;
+  EXPECT_LT(spread_of(spread, "right_ear_bottom"), 0.07);
   EXPECT_EQ(runs[0].landmarks.landmarks.size(), runs[1].landmarks.landmarks.size()) << "input vs Loop-subdivided";
   EXPECT_EQ(runs[0].k_rule, "seed_table");
   EXPECT_EQ(runs[0].k, 5u);
@@ -180,14 +185,14 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
 }
 
 // Measured (WaltHead, IOD 21.38): nose tip 3.0 %, outer eye corners 1.4-3.3 %, inner ones 4.5-7.2 %,
-// nose root 8.2 %. k: the table's 5 on the 8k input, the radius rule's 7 on the 32k Loop copy and
-// 3 on the 4.2k isotropic one; the detailed mode averages |H| over 0.10 head sizes (2, 4 and 2
-// rings). The chin (20 %) and the mouth corners (44-53 %) move between the input and its Loop copy
-// with any k: the radius that the table's 5 rings mean on this head (0.25 head sizes, k = 10 on the
-// copy) merges the copy's areas and loses its ears, and 2 or 4 smoothing rings give the same
-// landmarks, so it is not the neighbourhood. The ears come from the shape of the head side (the ear
-// areas merge with the hair) at every resolution: tops within 9.8 % (left) and 12.5 % (right), the
-// left bottom within 5.5 %, the right bottom 27.6 % (its standing-out part runs into the jaw). Bounds: the measured spreads with about 1.4x margin.
+// mouth corners 3.3-7.6 %, chin 2.4 %, nose root 8.2 %. k: the table's 5 on the 8k input, the radius
+// rule's 7 on the 32k Loop copy and 3 on the 4.2k isotropic one; the detailed mode averages |H| over
+// 0.10 head sizes (2, 4 and 2 rings). The open mouth leaves a gap in the copy's midline profile whose
+// inside was taken for the nose base (mouth corners 44-53 % and chin 20 % apart); the base is now
+// looked for above that gap. The ears come from the shape of the head side (the ear areas merge with
+// the hair) at every resolution: tops within 9.8 % (left) and 12.5 % (right), the left bottom within
+// 5.4 %, the right bottom 27.6 % (its standing-out part runs into the jaw). Bounds: the measured
+// spreads with about 1.4x margin.
 TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
 {
   if(!fs::exists(walt_path)) GTEST_SKIP() << walt_path << " is missing (/work/shared/data)";
@@ -202,6 +207,8 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   EXPECT_LT(spread_of(spread, "right_eye_inner"), 0.10);
   EXPECT_LT(spread_of(spread, "left_eye_inner"), 0.10);
   EXPECT_LT(spread_of(spread, "nose_root"), 0.12);
+  EXPECT_LT(spread_of(spread, "chin"), 0.05);
+  for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(spread_of(spread, name), 0.11) << name;
   EXPECT_EQ(runs[0].k_rule, "seed_table");
   EXPECT_EQ(runs[0].k, 5u);
   for(std::size_t i : {1, 2}) EXPECT_EQ(runs[i].k_rule, "radius") << runs[i].name;

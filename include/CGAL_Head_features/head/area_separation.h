@@ -136,6 +136,52 @@ inline std::size_t deepest_valley(const Front_profile& p)
   return vertex;
 }
 
+// the profile with the bins at and below its highest gap (an empty bin between filled ones) emptied
+inline Front_profile above_highest_gap(Front_profile p)
+{
+  std::size_t top = p.front.size();
+  while(top > 0 && p.vertex[top - 1] == Face_profile::no_vertex) --top;  // one past the highest filled bin
+  std::size_t filled_below = 0;
+  while(filled_below < top && p.vertex[filled_below] == Face_profile::no_vertex) ++filled_below;  // the lowest filled bin
+  for(std::size_t b = top; b-- > filled_below + 1;)
+    if(p.vertex[b] == Face_profile::no_vertex) {
+      for(std::size_t k = 0; k < b; ++k) p.vertex[k] = Face_profile::no_vertex, p.front[k] = -std::numeric_limits<double>::infinity();
+      break;
+    }
+  return p;
+}
+
+// the deepest point of a profile behind its front hull, the upper convex hull of its points in the
+// (height, forward) plane: the bottom of a valley between two ridges, or the corner where a steep
+// receding slope meets a flatter one, which a valley needs a rise beyond it to show
+inline std::size_t deepest_behind_front_hull(const Front_profile& p, const std::vector<Eigen::Vector3d>& canonical)
+{
+  std::vector<Eigen::Vector2d> points;  // (height, front), in increasing height as the bins are
+  std::vector<std::size_t> vertex;
+  for(std::size_t b = 0; b < p.front.size(); ++b)
+    if(p.vertex[b] != Face_profile::no_vertex) points.emplace_back(canonical[p.vertex[b]].z(), p.front[b]), vertex.push_back(p.vertex[b]);
+  std::vector<std::size_t> hull;
+  for(std::size_t k = 0; k < points.size(); ++k) {
+    // drop the last hull point while it is not strictly in front of the chord from the one before it to this one
+    while(hull.size() >= 2) {
+      const Eigen::Vector2d a = points[hull[hull.size() - 2]], b = points[hull.back()], c = points[k];
+      if((b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x()) >= 0) hull.pop_back();
+      else break;
+    }
+    hull.push_back(k);
+  }
+  double best = 0;
+  std::size_t deepest = Face_profile::no_vertex;
+  for(std::size_t h = 0; h + 1 < hull.size(); ++h) {
+    const Eigen::Vector2d a = points[hull[h]], b = points[hull[h + 1]];
+    for(std::size_t k = hull[h] + 1; k < hull[h + 1]; ++k) {
+      const double t = b.x() > a.x() ? (points[k].x() - a.x()) / (b.x() - a.x()) : 0;
+      if(const double depth = a.y() + t * (b.y() - a.y()) - points[k].y(); depth > best) best = depth, deepest = vertex[k];
+    }
+  }
+  return deepest;
+}
+
 /// the indices of the vertices labelled `area`.
 inline std::vector<std::size_t> vertices_of_area(const std::vector<std::int32_t>& areas, int area)
 {
@@ -203,7 +249,12 @@ inline Face_profile find_face_profile(const std::vector<Eigen::Vector3d>& canoni
   profile.nose_length = profile.root.z() - t.z();
   const double L = profile.nose_length;
 
-  profile.nose_base = internal::deepest_valley(internal::front_profile(canonical, midline, t.z() - 0.7 * L, t.z(), bin));
+  // the nose base lies above the mouth: an open mouth leaves a gap in the profile, and the deepest
+  // valley below it is the mouth's inside. A profile without a valley there (a lip that does not rise
+  // again at this sampling) has its base at the corner behind its front hull.
+  const internal::Front_profile below_tip = internal::above_highest_gap(internal::front_profile(canonical, midline, t.z() - 0.7 * L, t.z(), bin));
+  profile.nose_base = internal::deepest_valley(below_tip);
+  if(profile.nose_base == Face_profile::no_vertex) profile.nose_base = internal::deepest_behind_front_hull(below_tip, canonical);
   if(profile.nose_base == Face_profile::no_vertex) {
     profile.problems.push_back("nose_base: the midline profile below the nose tip has no valley");
     return profile;
