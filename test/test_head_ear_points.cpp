@@ -167,11 +167,11 @@ using hf_test::nme_of;
 } // namespace
 
 // WaltHead: the hair merges the right ear with the head's curvature area (no ear area) and the left
-// ear area with the neck; the shape rule finds both. Measured (% IOD): right top 3.7, bottom 25.7,
-// left top 7.5, bottom 4.0. The bounds are the task's 10 % IOD bar (an ear point of a scan with hair;
-// the annotators' own uncertainty is ~2 % IOD), tighter where the measurement leaves room; the right
-// bottom misses it: the right part merges with the jaw below the lobe, so its lowest vertex lies
-// ~0.05 scale below and 0.19 scale behind the lobe. Its bound only guards against a regression.
+// ear area with the neck; the shape rule finds both. Measured (% IOD): right top 3.7, bottom 4.1,
+// left top 7.5, bottom 4.1. The bounds are the task's 10 % IOD bar (an ear point of a scan with hair;
+// the annotators' own uncertainty is ~2 % IOD), tighter where the measurement leaves room. The right
+// bottom was 25.7 % while the nose root sat a bin too high: the ear band, placed by the profile,
+// then let the standing-out part run into the jaw below the lobe.
 TEST(EarPoints, WaltHeadBothEarsFromTheirShape)
 {
   const Real_head head = run_real_head(fs::path(HF_SHARED_DATA_DIR) / "WaltHead.obj", "WaltHead");
@@ -179,7 +179,7 @@ TEST(EarPoints, WaltHeadBothEarsFromTheirShape)
   for(const char* name : {"right_ear_top", "right_ear_bottom", "left_ear_top", "left_ear_bottom"})
     ASSERT_NE(head.result.landmarks.find(name), nullptr) << name;
   EXPECT_LT(nme_of(head.score, "right_ear_top"), 0.06);
-  EXPECT_LT(nme_of(head.score, "right_ear_bottom"), 0.28);
+  EXPECT_LT(nme_of(head.score, "right_ear_bottom"), 0.06);
   EXPECT_LT(nme_of(head.score, "left_ear_top"), 0.10);
   EXPECT_LT(nme_of(head.score, "left_ear_bottom"), 0.06);
   // the secondary ear points follow the primary ones, also without an ear area

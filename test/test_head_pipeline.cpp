@@ -171,7 +171,8 @@ TEST(HeadPipeline, MannequinLandmarks)
 // the areas, so `automatic` runs the detailed mode. Its eyes and mouth are openings of the mesh:
 // the corners are the lateral ends of those boundary loops, which is how the annotators placed
 // them (measured 0.00 % IOD; the bound is the annotators' uncertainty, 0.4-0.5 units = 2.3 % IOD,
-// with 2x margin). The nose root lies in a flat valley (measured 9.0 %). The ear areas merge with
+// with 2x margin). The nose root lies in a flat valley (measured 6.6 %, 9.0 before the parabola
+// refined the valley's bottom between bins; bound 1.4x). The ear areas merge with
 // the hair and neck; the ear shape rule (ear_points.h) finds the right ear top at 3.7 % IOD (the
 // ear bottoms and the left top are asserted in test_head_ear_points.cpp).
 TEST(HeadPipeline, WaltHeadEyeAndMouthCornersFromOpenings)
@@ -183,7 +184,7 @@ TEST(HeadPipeline, WaltHeadEyeAndMouthCornersFromOpenings)
   EXPECT_EQ(run.result.areas.mode, HF::Area_mode::detailed);
   const HF::Landmark_score s = score_and_print("WaltHead", ground_truth("WaltHead"), run.in_file);
   EXPECT_LT(nme_of(s, "nose_tip"), 0.05);
-  EXPECT_LT(nme_of(s, "nose_root"), 0.15);
+  EXPECT_LT(nme_of(s, "nose_root"), 0.09);
   EXPECT_LT(nme_of(s, "chin"), 0.05);
   for(const char* name : {"right_eye_outer", "right_eye_inner", "left_eye_inner", "left_eye_outer", "right_mouth_corner",
                           "left_mouth_corner"})
@@ -192,13 +193,13 @@ TEST(HeadPipeline, WaltHeadEyeAndMouthCornersFromOpenings)
 }
 
 // a midline profile sampled every 0.005 along z (canonical: +y forward, +z up) from `front(z)`,
-// where it is finite; the nose tip at z = 0 (y = 0), the sellion valley 1 above it, so L = 1
-std::vector<Eigen::Vector3d> midline_profile(const std::function<double(double)>& front_below_tip)
+// where it is finite; the nose tip at z = 0 (y = 0), the sellion valley `sellion` above it
+std::vector<Eigen::Vector3d> midline_profile(const std::function<double(double)>& front_below_tip, double sellion = 1)
 {
   std::vector<Eigen::Vector3d> points{Eigen::Vector3d::Zero()};
   for(int k = 1; k <= 300; ++k) {  // forehead: down to the sellion at z = 1, then up
     const double z = 0.005 * k;
-    points.emplace_back(0, z <= 1 ? -0.5 * z : -0.5 + 0.6 * (z - 1), z);
+    points.emplace_back(0, z <= sellion ? -0.5 * z : -0.5 * sellion + 0.6 * (z - sellion), z);
   }
   for(int k = 1; k <= 160; ++k) {
     const double z = -0.005 * k;
@@ -218,7 +219,18 @@ TEST(FaceProfile, NoseBaseIsTheCornerWhenTheLipDoesNotRiseAgain)
   EXPECT_NEAR(profile.base.z(), -0.2, 0.03);
 }
 
-// as above, then the upper lip comes forward to z = -0.3 and the open mouth (no vertices) leaves a gap
+// the profile's bins are 0.02 high from the tip up; a sellion at 1.013 lies inside the bin
+// [1.00, 1.02), whose most forward vertex is at its edge, 1.00: the bottom of the parabola through
+// that bin and its neighbours lies within a vertex spacing (0.005) of the valley's
+TEST(FaceProfile, NoseRootIsTheValleyBottomBetweenBins)
+{
+  const auto points = midline_profile([](double z) { return 2 * z; }, 1.013);
+  const HF::Face_profile profile = HF::find_face_profile(points, 0, 2.0, 0.02);
+  ASSERT_NE(profile.nose_root, HF::Face_profile::no_vertex);
+  EXPECT_NEAR(profile.root.z(), 1.013, 0.005);
+}
+
+// the corner case's columella, then the upper lip comes forward to z = -0.3 and the open mouth (no vertices) leaves a gap
 // down to z = -0.45, whose inside (y = -0.9) is the deepest valley: the base stays above the gap
 TEST(FaceProfile, NoseBaseIsAboveTheMouthGap)
 {

@@ -116,14 +116,15 @@ inline Front_profile front_profile(const std::vector<Eigen::Vector3d>& canonical
 
 // the deepest concavity of a profile: the bin whose front lies farthest behind the lower of the
 // highest fronts on either side of it (a valley between two ridges, e.g. the sellion between the
-// nose and the forehead); bins without vertices (holes) are skipped
-inline std::size_t deepest_valley(const Front_profile& p)
+// nose and the forehead); bins without vertices (holes) are skipped, and a valley no deeper than
+// `min_depth` is none
+inline std::size_t deepest_valley(const Front_profile& p, double min_depth = 0)
 {
   const std::size_t n = p.front.size();
   std::vector<double> left(n, -std::numeric_limits<double>::infinity()), right = left;
   for(std::size_t b = 1; b < n; ++b) left[b] = std::max(left[b - 1], p.front[b - 1]);
   for(std::size_t b = n - 1; b-- > 0;) right[b] = std::max(right[b + 1], p.front[b + 1]);
-  double best = 0;
+  double best = min_depth;
   std::size_t vertex = Face_profile::no_vertex;
   for(std::size_t b = 0; b < n; ++b) {
     if(p.vertex[b] == Face_profile::no_vertex) continue;
@@ -134,6 +135,28 @@ inline std::size_t deepest_valley(const Front_profile& p)
     }
   }
   return vertex;
+}
+
+// the midline vertex nearest to the bottom of the valley whose deepest bin holds `vertex`: the vertex
+// of the parabola through that bin's front and its neighbours' (where both are filled), so that the
+// bottom does not jump by a bin when the sampling changes; `vertex` itself otherwise
+inline std::size_t valley_bottom_vertex(const Front_profile& p, std::size_t vertex, const std::vector<Eigen::Vector3d>& canonical,
+                                        const std::vector<std::size_t>& midline)
+{
+  const auto found = std::find(p.vertex.begin(), p.vertex.end(), vertex);
+  if(found == p.vertex.end()) return vertex;
+  const std::size_t b = std::size_t(found - p.vertex.begin());
+  if(b == 0 || b + 1 >= p.front.size() || p.vertex[b - 1] == Face_profile::no_vertex || p.vertex[b + 1] == Face_profile::no_vertex)
+    return vertex;
+  const double below = p.front[b - 1], at = p.front[b], above = p.front[b + 1], curvature = below - 2 * at + above;
+  if(!(curvature > 0)) return vertex;
+  const double offset = std::clamp(0.5 * (below - above) / curvature, -0.5, 0.5);
+  const Eigen::Vector2d bottom(p.z0 + (double(b) + 0.5 + offset) * p.bin, at - 0.125 * (below - above) * (below - above) / curvature);
+  std::size_t nearest = vertex;
+  double best = std::numeric_limits<double>::infinity();
+  for(std::size_t m : midline)
+    if(const double d = (Eigen::Vector2d(canonical[m].z(), canonical[m].y()) - bottom).squaredNorm(); d < best) best = d, nearest = m;
+  return nearest;
 }
 
 // the profile with the bins at and below its highest gap (an empty bin between filled ones) emptied
@@ -238,8 +261,11 @@ inline Face_profile find_face_profile(const std::vector<Eigen::Vector3d>& canoni
 
   // a face-only scan may end at the brow, with the forehead's rise beyond 0.65: look farther then
   for(const double reach : {0.65, 1.0}) {
-    profile.nose_root = internal::deepest_valley(internal::front_profile(canonical, midline, t.z(), t.z() + reach * scale, bin));
-    if(profile.nose_root != Face_profile::no_vertex) break;
+    const internal::Front_profile above_tip = internal::front_profile(canonical, midline, t.z(), t.z() + reach * scale, bin);
+    profile.nose_root = internal::deepest_valley(above_tip);
+    if(profile.nose_root == Face_profile::no_vertex) continue;
+    profile.nose_root = internal::valley_bottom_vertex(above_tip, profile.nose_root, canonical, midline);
+    break;
   }
   if(profile.nose_root == Face_profile::no_vertex) {
     profile.problems.push_back("nose_root: the midline profile above the nose tip has no valley");
@@ -251,9 +277,11 @@ inline Face_profile find_face_profile(const std::vector<Eigen::Vector3d>& canoni
 
   // the nose base lies above the mouth: an open mouth leaves a gap in the profile, and the deepest
   // valley below it is the mouth's inside. A profile without a valley there (a lip that does not rise
-  // again at this sampling) has its base at the corner behind its front hull.
+  // again at this sampling) has its base at the corner behind its front hull; a valley shallower than
+  // 0.005 L is noise on a receding lip (WaltHead's measures 0.0014 L, the shallowest real ones, on
+  // sfm_reference and mannequin-devil, 0.015 and 0.022 L).
   const internal::Front_profile below_tip = internal::above_highest_gap(internal::front_profile(canonical, midline, t.z() - 0.7 * L, t.z(), bin));
-  profile.nose_base = internal::deepest_valley(below_tip);
+  profile.nose_base = internal::deepest_valley(below_tip, 0.005 * L);
   if(profile.nose_base == Face_profile::no_vertex) profile.nose_base = internal::deepest_behind_front_hull(below_tip, canonical);
   if(profile.nose_base == Face_profile::no_vertex) {
     profile.problems.push_back("nose_base: the midline profile below the nose tip has no valley");

@@ -44,6 +44,10 @@ struct Control_point_options {
   Eye_fissure_options eye_fissure;
   /// use the concave crease between the lips for the mouth corners when there is no mouth opening.
   bool use_lip_crease = true;
+  /// a lip crease that does not reach half this many nose lengths to each side of the midline is not
+  /// the lip line: the mouth is about as wide as the nose is long (Farkas 1994: ch-ch ~50 mm, n-sn
+  /// ~50 mm; the sample heads 1.0-1.45 L).
+  double lip_crease_min_width = 0.5;
   /// without a mouth opening or lip crease, the lip line ends where its valley in the front depth map is
   /// shallower than this share of its depth on the midline.
   double lip_line_end_depth = 0.1;
@@ -92,7 +96,8 @@ namespace internal {
 // the lip crease: see `find_control_points()`; empty when the profile lacks the nose base
 template <class TriangleMesh>
 std::vector<std::size_t> lip_crease(const TriangleMesh& tm, const std::vector<Eigen::Vector3d>& canonical,
-                                    const Face_profile& profile, const std::vector<double>& mean_curvature, double scale)
+                                    const Face_profile& profile, const std::vector<double>& mean_curvature, double scale,
+                                    double min_width)
 {
   if(profile.nose_base == Face_profile::no_vertex || !(profile.nose_length > 0)) return {};
   const double L = profile.nose_length;
@@ -145,7 +150,9 @@ std::vector<std::size_t> lip_crease(const TriangleMesh& tm, const std::vector<Ei
       hi = std::max(hi, canonical[i].x());
       on_midline = on_midline || std::abs(canonical[i].x() - profile.tip.x()) <= band;
     }
-    if(on_midline && hi - lo > best_span) best_span = hi - lo, best = std::move(component);
+    // the mouth is about symmetric: each end at least half the least width from the midline
+    const bool both_sides = hi - profile.tip.x() >= 0.5 * min_width * L && profile.tip.x() - lo >= 0.5 * min_width * L;
+    if(on_midline && both_sides && hi - lo > best_span) best_span = hi - lo, best = std::move(component);
   }
   return best;
 }
@@ -383,7 +390,8 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
   }
 
   const std::vector<std::size_t> crease =
-      options.use_lip_crease && !signed_mean_curvature.empty() ? internal::lip_crease(tm, canonical, profile, signed_mean_curvature, frame.scale)
+      options.use_lip_crease && !signed_mean_curvature.empty() ? internal::lip_crease(tm, canonical, profile, signed_mean_curvature, frame.scale,
+                                                                                  options.lip_crease_min_width)
                                                               : std::vector<std::size_t>{};
   if(const Face_opening* o = opening_of(lips)) {
     add("right_mouth_corner", extreme(o->vertices, [](const Eigen::Vector3d& c) { return c.x(); }), "lips");

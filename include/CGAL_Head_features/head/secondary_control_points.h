@@ -9,6 +9,7 @@
 
 #include <CGAL_Head_features/exceptions.h>
 #include <CGAL_Head_features/head/area_separation.h>
+#include <CGAL_Head_features/head/control_points.h>
 #include <CGAL_Head_features/head/head_frame.h>
 #include <CGAL_Head_features/head/landmarks.h>
 #include <CGAL_Head_features/internal/eigen_helpers.h>
@@ -555,10 +556,12 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     }
     const std::vector<std::size_t> nose_members = members_of(nose);
     std::vector<std::size_t> features = features_of(nose_members);
-    // a modelled nostril is a hole: its rim has no curvature estimate but is the feature itself
+    // a modelled nostril is a hole: its rim has no curvature estimate but is the feature itself;
+    // an opening taken for an eye or the mouth is none
     std::vector<char> on_border(n, 0);
-    for(const auto& loop : m.border_loops)
-      for(std::size_t v : loop) on_border[v] = 1;
+    for(const Face_opening& opening : classify_face_openings(m.border_loops, c, profile))
+      if(opening.area == no_area)
+        for(std::size_t v : opening.vertices) on_border[v] = 1;
     // ... and the area separation may leave it out: take rims within the nose's reach
     const double reach = 0.5 * std::max(profile.nose_length, m.mean_edge);
     if(tip != none)
