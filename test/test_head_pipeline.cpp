@@ -230,8 +230,9 @@ TEST(FaceProfile, NoseRootIsTheValleyBottomBetweenBins)
   EXPECT_NEAR(profile.root.z(), 1.013, 0.005);
 }
 
-// the corner case's columella, then the upper lip comes forward to z = -0.3 and the open mouth (no vertices) leaves a gap
-// down to z = -0.45, whose inside (y = -0.9) is the deepest valley: the base stays above the gap
+// the corner case's columella, then the upper lip comes forward to z = -0.3 and the open mouth (no
+// vertices) leaves a gap down to z = -0.45, whose inside (y = -0.9) is the deepest valley: the base
+// stays above the gap
 TEST(FaceProfile, NoseBaseIsAboveTheMouthGap)
 {
   const auto points = midline_profile([](double z) {
