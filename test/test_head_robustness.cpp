@@ -7,6 +7,8 @@
 #include "raster_image.h"
 #include "support/landmark_truth.h"
 
+#include <CGAL_Head_features/head/landmark_scoring.h>
+
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/subdivision_method_3.h>
@@ -130,6 +132,21 @@ double spread_of(const std::map<std::string, double>& spread, const std::string&
   return it == spread.end() ? std::numeric_limits<double>::infinity() : it->second;
 }
 
+// the median error over the ground truth (missing = infinite, IOD units) at each resolution: the
+// copies keep the input's coordinates, so their landmarks are scored against the same truth
+std::vector<double> medians_against_truth(const std::string& stem, const std::vector<Resolution>& runs)
+{
+  const HF::Landmark_set gt = hf_test::ground_truth(stem);
+  std::vector<double> medians;
+  for(const auto& r : runs) {
+    const HF::Landmark_score score = HF::score_landmarks(gt, r.landmarks);
+    std::printf("   %s against the ground truth: median %.2f %% IOD, %zu of %zu found\n", r.name.c_str(), 100 * score.median_nme_all,
+                score.n_predicted, gt.landmarks.size());
+    medians.push_back(score.median_nme_all);
+  }
+  return medians;
+}
+
 std::vector<Resolution> three_resolutions(const Mesh& mesh)
 {
   return {run_at("input", mesh), run_at("loop", loop_subdivided(mesh, 1)), run_at("remeshed", isotropically_remeshed(mesh, 2.25))};
@@ -177,6 +194,12 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(spread_of(spread, name), 0.075) << name;
   for(const char* name : {"right_eye_inner", "left_eye_inner"}) EXPECT_LT(spread_of(spread, name), 0.10) << name;
   for(const char* name : {"left_ear_top", "left_ear_bottom"}) EXPECT_LT(spread_of(spread, name), 0.27) << name;
+  // against the ground truth: the input and its Loop copy meet the median bar (measured 4.85
+  // and 4.72 %), the isotropic copy does not (8.2 %, two ear points missing)
+  const std::vector<double> medians = medians_against_truth("mannequin-devil", runs);
+  EXPECT_LE(medians[0], 0.05);
+  EXPECT_LE(medians[1], 0.05);
+  EXPECT_LT(medians[2], 0.115);
   EXPECT_EQ(runs[0].landmarks.landmarks.size(), runs[1].landmarks.landmarks.size()) << "input vs Loop-subdivided";
   EXPECT_EQ(runs[0].k_rule, "seed_table");
   EXPECT_EQ(runs[0].k, 5u);
@@ -212,6 +235,9 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(spread_of(spread, name), 0.11) << name;
   for(const char* name : {"right_ear_bottom", "left_ear_bottom"}) EXPECT_LT(spread_of(spread, name), 0.10) << name;
   for(const char* name : {"right_ear_top", "left_ear_top"}) EXPECT_LT(spread_of(spread, name), 0.175) << name;
+  // against the ground truth every resolution meets the median bar (measured 0.0, 1.9, 4.2 %)
+  if(hf_test::ground_truth_present("WaltHead"))
+    for(double median : medians_against_truth("WaltHead", runs)) EXPECT_LE(median, 0.05);
   EXPECT_EQ(runs[0].k_rule, "seed_table");
   EXPECT_EQ(runs[0].k, 5u);
   for(std::size_t i : {1, 2}) EXPECT_EQ(runs[i].k_rule, "radius") << runs[i].name;
