@@ -222,7 +222,8 @@ void write_head_outputs(const std::filesystem::path& output_directory, const std
   write_file_atomically(out / "report.json", [&](std::ostream& os) {
     os << "{\n \"input\": \"" << internal::json_escape(input_path.string()) << "\",\n \"vertices\": " << mesh.number_of_vertices()
        << ",\n \"frame\": " << frame_json(result.frame) << ",\n \"important_areas\": {\"mode\": \"" << area_mode_name(result.areas.mode)
-       << "\", \"seed_share\": " << internal::json_number(result.areas.seed_share) << ", \"k\": " << result.areas.k
+       << "\", \"seed_share\": " << internal::json_number(result.areas.seed_share)
+       << ", \"seed_surface_share\": " << internal::json_number(result.areas.seed_surface_share) << ", \"k\": " << result.areas.k
        << ", \"k_rule\": \"" << result.areas.k_rule << "\", \"final_dilation_k\": " << result.areas.final_dilation_k
        << ", \"threshold\": " << internal::json_number(result.areas.threshold) << ", \"thresholded\": " << result.areas.n_thresholded
        << ", \"selected\": " << result.areas.n_selected << ", \"components\": " << result.separation.n_components << "},\n \"areas\": {";

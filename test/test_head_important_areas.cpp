@@ -220,3 +220,34 @@ TEST(ImportantAreas, AreaWeightedQuantileMatchesTheVertexQuantileOnAUniformMesh)
   EXPECT_NEAR(by_area, 0.7, 0.02);
   EXPECT_NEAR(by_vertices, 0.7, 0.05);
 }
+
+// With the radius rule the seed mode keeps a share of the surface: the vertex average keeps 14 % of
+// mannequin-devil's vertices but only 2.4 % of its surface (the small triangles sit on its detail),
+// so the average is replaced by the level above which 8 % of the surface lies.
+TEST(ImportantAreas, RadiusRuleKeepsAShareOfTheSurface)
+{
+  const std::string path = std::string(HF_SAMPLES_DIR) + "/mannequin-devil.off";
+  if(!std::filesystem::exists(path)) GTEST_SKIP() << path << " is missing (run ./setup.sh samples)";
+  Mesh mesh;
+  HF::read_triangle_mesh(path, mesh);
+  HF::Important_area_options options;
+  options.neighbourhood = HF::Area_neighbourhood::radius;
+  options.radius_surface_share = 0;
+  const Area_run average = areas_of(mesh, options);
+  options.radius_surface_share = 0.08;
+  const Area_run surface = areas_of(mesh, options);
+  EXPECT_EQ(average.report.k_rule, "radius");
+  EXPECT_NEAR(average.report.seed_surface_share, 0.024, 0.005);
+  EXPECT_NEAR(average.report.seed_share, 0.14, 0.01);
+  EXPECT_LT(surface.report.threshold, average.report.threshold);
+  // the surface at or above the threshold, each vertex standing for a third of its faces
+  auto curvatures = mesh.add_property_map<Mesh::Vertex_index, HF::Estimate>("v:hf_test_curvature").first;
+  const auto area = HF::internal::barycentric_vertex_areas(mesh, mesh.points());
+  double above = 0, total = 0;
+  for(auto v : mesh.vertices()) {
+    if(!curvatures[v].is_valid()) continue;
+    total += get(area, v);
+    if(std::abs(CGAL::to_double(curvatures[v].mean)) >= surface.report.threshold) above += get(area, v);
+  }
+  EXPECT_NEAR(above / total, 0.08, 0.005);
+}

@@ -168,16 +168,16 @@ Mesh rotated_scaled_translated(Mesh mesh)
 // The bar is 5 % IOD between resolutions. The areas' k follows a radius outside the seed's
 // tested 8k-13k vertices (important_areas.h): 5 rings (seed table) on the 13k input, 10 on its 52k
 // Loop copy and 4 on the 6.9k isotropic copy (1.4x longer edges), so the morphology reaches 0.17 head
-// sizes at every resolution. Measured (mannequin-devil, IOD 13.39): nose tip 3.6 %, nose root 3.2
-// (8.1 before the root was refined between bins), chin 3.4, mouth corners 2.6 / 5.1 (27-31 before a
-// lip crease had to reach both sides), inner eye corners 2.1 / 6.9, outer 10.4 / 17.7; input vs Loop
-// keeps all landmarks. The isotropic copy's profile has no valley under the nose, so its nose base is
-// the corner behind the profile's front hull (area_separation.h), which gives it its chin and left ear
-// (11.6 / 18.7 % off; both were missing before). Its right ear stays missing: its ear areas merge with
-// the head (the seed's vertex-average threshold keeps 22 % of that uniform mesh's vertices against
-// 14 % of the input's, whose small triangles sit on the sculpted detail) and the side stands out only
-// 0.16 nose lengths there, short of the 0.2 the ear-shape rule asks. Bounds: the measured spreads
-// with about 1.4x margin.
+// sizes at every resolution, and there the threshold keeps 8 % of the surface rather than the vertices
+// above their average (14 % of the input's vertices are 2.4 % of its surface, on the isotropic copy
+// 22 % and 22 %). Measured (mannequin-devil, IOD 13.39): nose tip 3.6 %, nose root 3.2 (8.1 before
+// the root was refined between bins), chin 3.4, mouth corners 2.6 / 5.1 (27-31 before a lip crease
+// had to reach both sides), inner eye corners 2.1 / 6.9, outer 10.4 / 17.7 (on the isotropic copy the
+// closed fissure is less concave than the fold below it), ear bottoms 3.4 / 3.5, tops 12.5 / 15.6; the
+// isotropic copy's profile has no valley under the nose, so its nose base is the corner behind the
+// front hull (area_separation.h), which gives it its chin and ears (missing before). Against the
+// ground truth all 26 landmarks are found at every resolution. Bounds: the measured spreads with
+// about 1.4x margin.
 TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
 {
   if(!fs::exists(mannequin_path)) GTEST_SKIP() << mannequin_path << " is missing (run ./setup.sh samples)";
@@ -193,13 +193,15 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   EXPECT_LT(spread_of(spread, "chin"), 0.05);
   for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(spread_of(spread, name), 0.075) << name;
   for(const char* name : {"right_eye_inner", "left_eye_inner"}) EXPECT_LT(spread_of(spread, name), 0.10) << name;
-  for(const char* name : {"left_ear_top", "left_ear_bottom"}) EXPECT_LT(spread_of(spread, name), 0.27) << name;
+  for(const char* name : {"right_ear_bottom", "left_ear_bottom"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
+  for(const char* name : {"right_ear_top", "left_ear_top"}) EXPECT_LT(spread_of(spread, name), 0.22) << name;
   // against the ground truth: the input and its Loop copy meet the median bar (measured 4.85
-  // and 4.72 %), the isotropic copy does not (8.2 %, two ear points missing)
+  // and 4.72 %), the isotropic copy does not (6.9 %)
   const std::vector<double> medians = medians_against_truth("mannequin-devil", runs);
   EXPECT_LE(medians[0], 0.05);
   EXPECT_LE(medians[1], 0.05);
-  EXPECT_LT(medians[2], 0.115);
+  EXPECT_LT(medians[2], 0.095);
+  for(const auto& r : runs) EXPECT_TRUE(r.landmarks.missing.empty()) << r.name;
   EXPECT_EQ(runs[0].landmarks.landmarks.size(), runs[1].landmarks.landmarks.size()) << "input vs Loop-subdivided";
   EXPECT_EQ(runs[0].k_rule, "seed_table");
   EXPECT_EQ(runs[0].k, 5u);

@@ -79,6 +79,13 @@ struct Important_area_options {
   /// mannequin-devil and WaltHead: 0.15 (k = 3 on the 6.9k copy) finds "ears" 1-1.8 IOD away from
   /// the real ones; the 0.25 that WaltHead's k = 5 means merges the areas of its 32k copy (k = 10).
   double radius = 0.17;
+  /// with the radius rule, the seed mode keeps this share of the surface instead of the vertices at or
+  /// above their average, which depends on where the mesh is finer (0 keeps the average): on
+  /// mannequin-devil the average keeps 14 % of the vertices but 2.4 % of the surface as read, 1.3 % on
+  /// its Loop copy and 22 % on its isotropic copy. Measured (median over the ground truth): the
+  /// isotropic copy 8.2 % with the average, 6.9 % with shares of 0.06-0.15; the Loop copy's share
+  /// under 10 % IOD rises from 88 to 92 % for 0.03-0.10. 0.08 lies inside both ranges.
+  double radius_surface_share = 0.08;
   /// vertex counts where `automatic` keeps the seed's table: its k = 5 row, the only one whose
   /// radius agrees with the 0.17 head sizes above (5 rings of 0.033-0.050 head sizes on the 8k-13k
   /// sample heads; the table's 10 and 15 rings at 1.2x and 1.5x finer edges reach 1.6-2x farther).
@@ -97,6 +104,7 @@ struct Important_area_options {
 struct Important_area_report {
   Area_mode mode = Area_mode::seed;  ///< the mode that ran (never `automatic`)
   double seed_share = 0;             ///< share of vertices at or above the average of the raw evaluation
+  double seed_surface_share = 0;     ///< share of the surface (barycentric vertex areas) at or above it
   unsigned k = 0;                 ///< ring count of close/open/close
   unsigned final_dilation_k = 0;  ///< 0 when the dilation was off
   unsigned smoothing_rings = 0;   ///< rings of the detailed mode's averaging (0 in the seed mode)
@@ -252,6 +260,13 @@ Important_area_report detect_important_areas(const TriangleMesh& tm, VertexCurva
   report.threshold = average_of_finite(tm, values);
   report.n_thresholded = select_vertices(tm, values, Threshold::average(), selection);
   report.seed_share = double(report.n_thresholded) / double(report.n_evaluated);
+  {
+    const auto area = internal::barycentric_vertex_areas(tm, vpm);
+    double above = 0, total = 0;
+    for(auto v : vertices(tm))
+      if(std::isfinite(get(values, v))) total += get(area, v), above += get(values, v) >= report.threshold ? get(area, v) : 0.0;
+    report.seed_surface_share = total > 0 ? above / total : 0;
+  }
   report.mode = options.mode == Area_mode::automatic ? (report.seed_share > options.seed_max_share ? Area_mode::detailed : Area_mode::seed)
                                                      : options.mode;
 
@@ -267,6 +282,10 @@ Important_area_report detect_important_areas(const TriangleMesh& tm, VertexCurva
   } else {
     report.k = rings_of(options.radius);
     report.k_rule = "radius";
+  }
+  if(report.mode == Area_mode::seed && report.k_rule == "radius" && options.radius_surface_share > 0) {
+    report.threshold = internal::area_weighted_upper_quantile(tm, vpm, values, options.radius_surface_share);
+    report.n_thresholded = select_vertices(tm, values, Threshold::at_least(report.threshold), selection);
   }
   report.final_dilation_k = options.final_dilation ? (options.final_dilation_k ? options.final_dilation_k : report.k) : 0;
 
