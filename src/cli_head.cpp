@@ -23,7 +23,7 @@ int head_command(const std::vector<std::string>& raw, const std::string& command
       {"forward", true, false, "the input's forward axis (out of the face)"},
       {"frame", true, false, "auto (default): estimate the head frame"},
       {"separation", true, false, "nose_region (seed method 2, default) or distances (seed method 1)"},
-      {"area-mode", true, false, "automatic (default: seed unless the head is detailed), seed (seed 000 §3.3 exactly) or detailed"},
+      {"area-mode", true, false, "automatic (default: seed unless the head is detailed), seed (seed 000 §3.3's average threshold; with --k-rule seed_table its recipe exactly) or detailed"},
       {"k-rule", true, false, "rings of the area morphology: automatic (default: the seed's table inside 8,000-13,000 vertices, "
                               "else a radius of 0.17 head sizes), seed_table or radius"},
       {"k", true, false, "rings of the area morphology (overrides --k-rule)"},

@@ -223,7 +223,7 @@ TEST(ImportantAreas, AreaWeightedQuantileMatchesTheVertexQuantileOnAUniformMesh)
 
 // With the radius rule the seed mode keeps a share of the surface: the vertex average keeps 14 % of
 // mannequin-devil's vertices but only 2.4 % of its surface (the small triangles sit on its detail),
-// so the average is replaced by the level above which 8 % of the surface lies.
+// so `automatic` replaces the average by the level above which 8 % of the surface lies.
 TEST(ImportantAreas, RadiusRuleKeepsAShareOfTheSurface)
 {
   const std::string path = std::string(HF_SAMPLES_DIR) + "/mannequin-devil.off";
@@ -250,4 +250,7 @@ TEST(ImportantAreas, RadiusRuleKeepsAShareOfTheSurface)
     if(std::abs(CGAL::to_double(curvatures[v].mean)) >= surface.report.threshold) above += get(area, v);
   }
   EXPECT_NEAR(above / total, 0.08, 0.005);
+  // the mode `seed` asked for explicitly keeps the seed's average
+  options.mode = HF::Area_mode::seed;
+  EXPECT_DOUBLE_EQ(areas_of(mesh, options).report.threshold, average.report.threshold);
 }

@@ -79,8 +79,9 @@ struct Important_area_options {
   /// mannequin-devil and WaltHead: 0.15 (k = 3 on the 6.9k copy) finds "ears" 1-1.8 IOD away from
   /// the real ones; the 0.25 that WaltHead's k = 5 means merges the areas of its 32k copy (k = 10).
   double radius = 0.17;
-  /// with the radius rule, the seed mode keeps this share of the surface instead of the vertices at or
-  /// above their average, which depends on where the mesh is finer (0 keeps the average): on
+  /// with the radius rule, `automatic` in its seed mode keeps this share of the surface instead of the
+  /// vertices at or above their average, which depends on where the mesh is finer (0, or the mode
+  /// `seed` asked for explicitly, keeps the average): on
   /// mannequin-devil the average keeps 14 % of the vertices but 2.4 % of the surface as read, 1.3 % on
   /// its Loop copy and 22 % on its isotropic copy. Measured (median over the ground truth): the
   /// isotropic copy 8.2 % with the average, 6.9 % with shares of 0.06-0.15; the Loop copy's share
@@ -283,7 +284,8 @@ Important_area_report detect_important_areas(const TriangleMesh& tm, VertexCurva
     report.k = rings_of(options.radius);
     report.k_rule = "radius";
   }
-  if(report.mode == Area_mode::seed && report.k_rule == "radius" && options.radius_surface_share > 0) {
+  if(options.mode == Area_mode::automatic && report.mode == Area_mode::seed && report.k_rule == "radius" &&
+     options.radius_surface_share > 0) {
     report.threshold = internal::area_weighted_upper_quantile(tm, vpm, values, options.radius_surface_share);
     report.n_thresholded = select_vertices(tm, values, Threshold::at_least(report.threshold), selection);
   }
