@@ -187,8 +187,7 @@ double upper_quantile(const TriangleMesh& tm, VertexScalarMap values, double sha
   return finite[rank];
 }
 
-// the value above which `share` of the surface lies, a vertex standing for a third of its faces'
-// area: unlike a share of vertices, it does not change where the mesh is finer or coarser
+// the area a vertex stands for: a third of each of its faces'
 template <class TriangleMesh, class VertexPointMap>
 auto barycentric_vertex_areas(const TriangleMesh& tm, VertexPointMap vpm)
 {
@@ -205,11 +204,12 @@ auto barycentric_vertex_areas(const TriangleMesh& tm, VertexPointMap vpm)
   return area;
 }
 
-template <class TriangleMesh, class VertexPointMap, class VertexScalarMap>
-double area_weighted_upper_quantile(const TriangleMesh& tm, VertexPointMap vpm, VertexScalarMap values, double share)
+// the value above which `share` of the surface lies, each vertex standing for its `area`: unlike a
+// share of vertices, it does not change where the mesh is finer or coarser
+template <class TriangleMesh, class VertexAreaMap, class VertexScalarMap>
+double upper_quantile_of_area(const TriangleMesh& tm, const VertexAreaMap& area, VertexScalarMap values, double share)
 {
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
-  const auto area = barycentric_vertex_areas(tm, vpm);
   std::vector<std::pair<double, double>> weighted;  // value, area
   double total = 0;
   for(vertex_descriptor v : vertices(tm))
@@ -219,6 +219,13 @@ double area_weighted_upper_quantile(const TriangleMesh& tm, VertexPointMap vpm, 
   for(const auto& [x, a] : weighted)
     if((above += a) >= share * total) return x;
   return weighted.back().first;
+}
+
+// ... with the barycentric vertex areas
+template <class TriangleMesh, class VertexPointMap, class VertexScalarMap>
+double area_weighted_upper_quantile(const TriangleMesh& tm, VertexPointMap vpm, VertexScalarMap values, double share)
+{
+  return upper_quantile_of_area(tm, barycentric_vertex_areas(tm, vpm), values, share);
 }
 
 } // namespace internal
@@ -261,8 +268,8 @@ Important_area_report detect_important_areas(const TriangleMesh& tm, VertexCurva
   report.threshold = average_of_finite(tm, values);
   report.n_thresholded = select_vertices(tm, values, Threshold::average(), selection);
   report.seed_share = double(report.n_thresholded) / double(report.n_evaluated);
+  const auto area = internal::barycentric_vertex_areas(tm, vpm);
   {
-    const auto area = internal::barycentric_vertex_areas(tm, vpm);
     double above = 0, total = 0;
     for(auto v : vertices(tm))
       if(std::isfinite(get(values, v))) total += get(area, v), above += get(values, v) >= report.threshold ? get(area, v) : 0.0;
@@ -286,7 +293,7 @@ Important_area_report detect_important_areas(const TriangleMesh& tm, VertexCurva
   }
   if(options.mode == Area_mode::automatic && report.mode == Area_mode::seed && report.k_rule == "radius" &&
      options.radius_surface_share > 0) {
-    report.threshold = internal::area_weighted_upper_quantile(tm, vpm, values, options.radius_surface_share);
+    report.threshold = internal::upper_quantile_of_area(tm, area, values, options.radius_surface_share);
     report.n_thresholded = select_vertices(tm, values, Threshold::at_least(report.threshold), selection);
   }
   report.final_dilation_k = options.final_dilation ? (options.final_dilation_k ? options.final_dilation_k : report.k) : 0;
@@ -298,7 +305,7 @@ Important_area_report detect_important_areas(const TriangleMesh& tm, VertexCurva
     report.smoothing_rings = options.detailed_smoothing_rings ? options.detailed_smoothing_rings : rings_of(options.detailed_smoothing_radius);
     auto smoothed = get(CGAL::dynamic_vertex_property_t<double>(), tm);
     internal::average_over_rings(tm, values, report.smoothing_rings, smoothed);
-    report.threshold = options.share_of_area ? internal::area_weighted_upper_quantile(tm, vpm, smoothed, options.detailed_share)
+    report.threshold = options.share_of_area ? internal::upper_quantile_of_area(tm, area, smoothed, options.detailed_share)
                                              : internal::upper_quantile(tm, smoothed, options.detailed_share);
     report.n_thresholded = select_vertices(tm, smoothed, Threshold::at_least(report.threshold), selection);
   }
