@@ -46,6 +46,10 @@ struct Secondary_control_point_options {
   double feature_floor = 0.1;
   /// how far below the lip line the lower lip search reaches, and above it the upper lip search.
   double lip_search_height = 0.8;
+  /// on a closed mouth the stomion lies within this many mouth widths above or below the line
+  /// between the mouth corners at each fraction t: the lip line bends by about a tenth of the mouth
+  /// width in a smile or a pout.
+  double stomion_search_height = 0.25;
   /// the ear rim points v3, v4 lie within this fraction of the ear height from the top / bottom
   /// (seed 000 §3.4: "in the first quarter of the distance").
   double ear_rim_fraction = 0.25;
@@ -300,6 +304,28 @@ inline Margins find_margins(const Secondary_mesh& m, std::size_t a, std::size_t 
   return margins;
 }
 
+/// the deepest dip of a front profile (the most forward vertex per height bin, top down,
+/// `no_vertex` where empty) over bins [first, last): among the bins in [window_first, window_last),
+/// the one whose vertex lies farthest behind the lower of the most forward vertices above and below
+/// it within [first, last); `last` when none lies behind both.
+inline std::size_t deepest_dip(const std::vector<Eigen::Vector3d>& canonical, const std::vector<std::size_t>& front, std::size_t first,
+                               std::size_t last, std::size_t window_first, std::size_t window_last)
+{
+  if(last <= first) return last;
+  const double none = -std::numeric_limits<double>::infinity();
+  std::vector<double> above(front.size(), none), below(front.size(), none);
+  for(std::size_t k = first + 1; k < last; ++k)
+    above[k] = std::max(above[k - 1], front[k - 1] == Face_profile::no_vertex ? none : canonical[front[k - 1]].y());
+  for(std::size_t k = last - 1; k > first; --k)
+    below[k - 1] = std::max(below[k], front[k] == Face_profile::no_vertex ? none : canonical[front[k]].y());
+  std::size_t dip = last;
+  double deepest = 0;
+  for(std::size_t k = std::max(first, window_first); k < std::min(last, window_last); ++k)
+    if(front[k] != Face_profile::no_vertex)
+      if(const double depth = std::min(above[k], below[k]) - canonical[front[k]].y(); depth > deepest) deepest = depth, dip = k;
+  return dip;
+}
+
 /// the margin vertex nearest the plane orthogonal to the corner line at fraction t; the corners
 /// themselves only when the margin has no other vertex (then `no_vertex`).
 inline std::size_t margin_vertex_at(const Secondary_mesh& m, const Margins& margins, const std::vector<std::size_t>& path, double t)
@@ -342,9 +368,12 @@ inline std::vector<std::string> secondary_control_point_names()
 ///   the point at fraction t is the margin vertex nearest the plane orthogonal to the corner line
 ///   at t, t = 1/6, 1/3, 2/3, 5/6 from the outer corner.
 /// - Lips (between the mouth corners, t = 1/4, 1/2, 3/4 from the right one): the lip line (the
-///   upper lip's lower edge and the lower lip's upper edge) as the lid margins; the vermilion
-///   borders as the most forward vertex near the plane above / below the lip line, the lower
-///   one above the labiomental fold.
+///   upper lip's lower edge and the lower lip's upper edge) is the halves of the opening's rim on
+///   an open mouth; on a closed one both are the stomion, the deepest dip of the front profile of
+///   a slab around the plane at t within `stomion_search_height` of the corner line (the lid-style
+///   margin paths where the profile has no dip). The vermilion borders are the most forward
+///   vertices of that profile between the lip line and the deepest dip beyond it: the superior
+///   labial sulcus (below the nose base) above, the labiomental fold below.
 /// - Nose: subnasale = `profile.nose_base`; nose_middle, columella and nose_bridge are the most
 ///   forward midline vertices at the heights half way from the tip to the root, half way from
 ///   the tip to the subnasale, and of the upper lids' 1/3 and 2/3 points; the nostrils are the
@@ -354,8 +383,10 @@ inline std::vector<std::string> secondary_control_point_names()
 ///   cheek (beyond `nostril_lateral_tolerance` times it), the most lateral vertex within that half
 ///   width that is concave seen from the front (behind the mean of its neighbours), between the
 ///   tip and subnasale heights: the alar base.
-/// - Ears (seed's v3, v4, v5): the feature vertex farthest back within the top / bottom quarter
-///   of the ear height, and the ear-area vertex nearest the middle of the ear top and bottom.
+/// - Ears (seed's v3, v4, v5): within the auricle's box (between the ear top and bottom heights,
+///   from 0.25 ear heights in front of them to 0.6 behind, lateral of the nearer one to the
+///   midline), the ear-area feature vertex farthest back within the top / bottom quarter of the
+///   ear height, and the ear-area vertex nearest the middle of the ear top and bottom.
 ///
 /// \param areas `Head_area` per vertex index
 /// \param evaluation the important-area evaluation per vertex index (|H| by default), NaN where unknown
@@ -370,7 +401,7 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
   if(areas.size() != n || evaluation.size() != n)
     throw Invalid_input("find_secondary_control_points: one area and one evaluation per vertex expected");
   if(!(options.margin_search_width > 0) || !(options.max_opening_perimeter > 0) || !(options.feature_floor > 0) ||
-     !(options.lip_search_height > 0) || !(options.ear_rim_fraction > 0 && options.ear_rim_fraction <= 1))
+     !(options.lip_search_height > 0) || !(options.stomion_search_height > 0) || !(options.ear_rim_fraction > 0 && options.ear_rim_fraction <= 1))
     throw Invalid_input("find_secondary_control_points: the options must be positive (ear_rim_fraction at most 1)");
   const internal::Secondary_mesh m = internal::make_secondary_mesh(tm, Geometry::vertex_point_map(tm, np), frame);
   const auto& c = m.canonical;
@@ -447,74 +478,70 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       margins = internal::find_margins(m, right, left, evaluation, options);
       if(!margins.problem.empty()) problem = "no lip line between the mouth corners: " + margins.problem;
     }
+    const bool open_mouth = margins.source == "hole boundary";
     const double width = margins.line.length;
     const double slab = std::max(1.5 * m.mean_edge, 0.05 * width);
-    // the vertices near the plane at t, with heights in (low, high), most forward first
-    auto front_in_slab = [&](double t, double low, double high) {
-      std::vector<std::size_t> slab_vertices;
-      for(std::size_t i = 0; i < n; ++i) {
-        const double h = c[i].z();
-        if(h > low && h < high && std::abs(margins.line.along(c[i]) - t * width) <= 0.5 * slab) slab_vertices.push_back(i);
-      }
-      return slab_vertices;
-    };
-    auto most_forward = [&](const std::vector<std::size_t>& candidates) {
-      std::size_t best = none;
-      for(std::size_t i : candidates)
-        if(best == none || c[i].y() > c[best].y()) best = i;
-      return best;
-    };
+    const double bin = std::max(m.mean_edge, 0.02 * width);
+    // the lips and the chin lie in front of the mouth corners: a bin with no vertex on the face
+    // must not take one from the back of the head
+    const double behind = right == none || left == none ? 0 : std::min(c[right].y(), c[left].y()) - options.lip_search_height * width;
     for(const auto& p : internal::lip_points()) {
       if(!problem.empty()) {
         for(const char* line : {"upper_lip_top_", "upper_lip_bottom_", "lower_lip_top_", "lower_lip_bottom_"})
           landmarks.missing.push_back({line + std::string(p.suffix), problem});
         continue;
       }
-      const std::size_t upper = internal::margin_vertex_at(m, margins, margins.upper, p.t);
-      const std::size_t lower = internal::margin_vertex_at(m, margins, margins.lower, p.t);
+      // the front profile of the slab around the plane at t: per height bin, going from height
+      // `from` toward `to`, the most forward vertex
+      auto front_profile = [&](double from, double to) {
+        const double extent = std::abs(to - from), direction = to < from ? -1 : 1;
+        std::vector<std::size_t> front(std::max<std::size_t>(1, std::size_t(std::ceil(extent / bin))), none);
+        for(std::size_t i = 0; i < n; ++i) {
+          const double d = direction * (c[i].z() - from);
+          if(d > 0 && d < extent && c[i].y() > behind && std::abs(margins.line.along(c[i]) - p.t * width) <= 0.5 * slab)
+            if(std::size_t& f = front[std::min(front.size() - 1, std::size_t(d / bin))]; f == none || c[i].y() > c[f].y()) f = i;
+        }
+        return front;
+      };
+      const double nose_base = profile.nose_base != none ? profile.base.z() : std::numeric_limits<double>::infinity();
+
+      // the lip line: the margins of an open mouth; on a closed one the stomion, the deepest dip of
+      // the profile within stomion_search_height of the corner line, where both lips meet (the
+      // margin paths would take any two lines of the lips' curvature, which ones depending on the
+      // sampling)
+      std::size_t upper = none, lower = none;
+      if(!open_mouth) {
+        const double line_height = (margins.line.first + p.t * width * margins.line.direction).z();
+        const double reach = (options.stomion_search_height + options.lip_search_height) * width;
+        const double top = std::max(std::min(line_height + reach, nose_base), line_height + bin);
+        const std::vector<std::size_t> front = front_profile(top, line_height - reach);
+        auto bin_of = [&](double z) { return std::size_t(std::max(0.0, (top - z) / bin)); };
+        const std::size_t dip = internal::deepest_dip(c, front, 0, front.size(), bin_of(line_height + options.stomion_search_height * width),
+                                                      bin_of(line_height - options.stomion_search_height * width) + 1);
+        if(dip != front.size()) upper = lower = front[dip];
+      }
+      if(upper == none) {
+        upper = internal::margin_vertex_at(m, margins, margins.upper, p.t);
+        lower = internal::margin_vertex_at(m, margins, margins.lower, p.t);
+      }
       const std::string no_line = "the lip line (" + margins.source + ") has no vertex between the corners";
       add(std::string("upper_lip_bottom_") + p.suffix, upper, "lips", no_line);
       add(std::string("lower_lip_top_") + p.suffix, lower, "lips", no_line);
 
-      // the upper vermilion border: the most forward vertex above the lip line, below the nose base
-      std::size_t top = none;
-      if(upper != none) {
-        double high = c[upper].z() + options.lip_search_height * width;
-        if(profile.nose_base != none) high = std::min(high, profile.base.z());
-        top = most_forward(front_in_slab(p.t, c[upper].z(), high));
-      }
+      // the vermilion borders: the most forward vertex between the lip line and the deepest dip of
+      // the profile beyond it, the superior labial sulcus above (below the nose base) and the
+      // labiomental fold below, so that neither the columella nor a protruding chin is taken
+      auto vermilion_border = [&](const std::vector<std::size_t>& front) {
+        const std::size_t fold = internal::deepest_dip(c, front, 0, front.size(), 0, front.size());
+        std::size_t best = none;
+        for(std::size_t k = 0; k < fold; ++k)
+          if(front[k] != none && (best == none || c[front[k]].y() > c[best].y())) best = front[k];
+        return best;
+      };
+      const double upper_end = upper == none ? 0 : std::max(std::min(c[upper].z() + options.lip_search_height * width, nose_base), c[upper].z() + bin);
+      const std::size_t top = upper == none ? none : vermilion_border(front_profile(c[upper].z(), upper_end));
+      const std::size_t bottom = lower == none ? none : vermilion_border(front_profile(c[lower].z(), c[lower].z() - options.lip_search_height * width));
       add(std::string("upper_lip_top_") + p.suffix, top, "lips", upper == none ? no_line : "no vertex above the lip line");
-
-      // the lower one: the most forward vertex between the lip line and the labiomental fold,
-      // the deepest dip of the front profile below it (the chin may reach farther forward)
-      std::size_t bottom = none;
-      if(lower != none) {
-        const double high = c[lower].z(), low = high - options.lip_search_height * width;
-        const std::vector<std::size_t> below = front_in_slab(p.t, low, high);
-        const double bin = std::max(m.mean_edge, 0.02 * width);
-        const std::size_t n_bins = std::size_t(std::ceil((high - low) / bin));
-        std::vector<std::size_t> front(n_bins, none);  // bin 0 at the lip line, going down
-        for(std::size_t i : below) {
-          const std::size_t k = std::min(n_bins - 1, std::size_t((high - c[i].z()) / bin));
-          if(front[k] == none || c[i].y() > c[front[k]].y()) front[k] = i;
-        }
-        // the deepest dip: the bin farthest behind the lower of the maxima above and below it
-        std::size_t fold = n_bins;
-        double deepest = 0;
-        for(std::size_t k = 1; k + 1 < n_bins; ++k) {
-          if(front[k] == none) continue;
-          double above = -std::numeric_limits<double>::infinity(), beneath = above;
-          for(std::size_t j = 0; j < k; ++j)
-            if(front[j] != none) above = std::max(above, c[front[j]].y());
-          for(std::size_t j = k + 1; j < n_bins; ++j)
-            if(front[j] != none) beneath = std::max(beneath, c[front[j]].y());
-          if(const double depth = std::min(above, beneath) - c[front[k]].y(); depth > deepest) deepest = depth, fold = k;
-        }
-        std::vector<std::size_t> lip;
-        for(std::size_t k = 0; k < std::min(fold, n_bins); ++k)
-          if(front[k] != none) lip.push_back(front[k]);
-        bottom = most_forward(lip);
-      }
       add(std::string("lower_lip_bottom_") + p.suffix, bottom, "lips", lower == none ? no_line : "no vertex below the lip line");
     }
   }
@@ -625,17 +652,24 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     const std::string side = ear == right_ear ? "right" : "left";
     const std::size_t top = primary_vertex(side + "_ear_top"), bottom = primary_vertex(side + "_ear_bottom");
     std::vector<std::size_t> members = members_of(ear);
-    if(members.size() < options.min_area_vertices && top != none && bottom != none) {
-      // an ear found by its shape (`find_ear_points()`) has no area: the head side's outermost
-      // vertices between its top and bottom stand in, the auricle being about half as wide as
-      // tall and reaching back from the lobe (Farkas 1994: ~33 mm by ~62 mm)
+    if(top != none && bottom != none) {
+      // the auricle's box: between its top and bottom, about half as wide as tall and reaching back
+      // from the lobe (Farkas 1994: ~33 mm by ~62 mm), outside the lower of the two points. An ear
+      // area that merged with the hair reaches beyond it; an ear found by its shape
+      // (`find_ear_points()`) has no area, and the head side's vertices in the box stand in.
       const double sign = ear == right_ear ? 1 : -1, height = c[top].z() - c[bottom].z();
       const double inner = std::min(sign * c[top].x(), sign * c[bottom].x());
       const double front = std::max(c[top].y(), c[bottom].y()) + 0.25 * height, back = std::min(c[top].y(), c[bottom].y()) - 0.6 * height;
-      members.clear();
-      for(std::size_t i = 0; i < n; ++i)
-        if(c[i].z() >= c[bottom].z() && c[i].z() <= c[top].z() && sign * c[i].x() >= inner && c[i].y() <= front && c[i].y() >= back)
-          members.push_back(i);
+      auto in_box = [&](std::size_t i) {
+        return c[i].z() >= c[bottom].z() && c[i].z() <= c[top].z() && sign * c[i].x() >= inner && c[i].y() <= front && c[i].y() >= back;
+      };
+      if(members.size() < options.min_area_vertices) {
+        members.clear();
+        for(std::size_t i = 0; i < n; ++i)
+          if(in_box(i)) members.push_back(i);
+      } else {
+        members.erase(std::remove_if(members.begin(), members.end(), [&](std::size_t i) { return !in_box(i); }), members.end());
+      }
     }
     std::string problem;
     if(top == none) problem = why_missing(side + "_ear_top");
