@@ -23,6 +23,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 namespace HF = CGAL_Head_features;
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -63,13 +64,24 @@ Mesh loop_subdivided(Mesh mesh, int iterations)
 // from the area rather than from the mean edge (1.5x the mean edge on a uniform mesh is reduction
 // 2.25): mannequin-devil's edges are very uneven, and 1.5x its mean edge still leaves 10k vertices.
 // An equilateral mesh with edge L has 2 / (sqrt(3) L^2) vertices per unit area.
-Mesh isotropically_remeshed(Mesh mesh, double reduction)
+Mesh isotropically_remeshed_to(Mesh mesh, double target_edge)
 {
-  const double target_vertices = double(mesh.number_of_vertices()) / reduction;
-  const double target = std::sqrt(2 * PMP::area(mesh) / (std::sqrt(3.0) * target_vertices));
-  PMP::isotropic_remeshing(faces(mesh), target, mesh, PMP::parameters::number_of_iterations(3));
+  PMP::isotropic_remeshing(faces(mesh), target_edge, mesh, PMP::parameters::number_of_iterations(3));
   mesh.collect_garbage();
   return mesh;
+}
+
+Mesh isotropically_remeshed(const Mesh& mesh, double reduction)
+{
+  const double target_vertices = double(mesh.number_of_vertices()) / reduction;
+  return isotropically_remeshed_to(mesh, std::sqrt(2 * PMP::area(mesh) / (std::sqrt(3.0) * target_vertices)));
+}
+
+double mean_edge_length(const Mesh& mesh)
+{
+  double sum = 0;
+  for(auto e : mesh.edges()) sum += PMP::edge_length(e, mesh);
+  return sum / double(mesh.number_of_edges());
 }
 
 struct Resolution {
@@ -245,6 +257,41 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   for(std::size_t i : {1, 2}) EXPECT_EQ(runs[i].k_rule, "radius") << runs[i].name;
   EXPECT_EQ(runs[1].k, 7u);  // 0.17 head sizes / 0.0240
   EXPECT_EQ(runs[2].k, 3u);  // 0.17 / 0.0598
+}
+
+// The same surface with the input's mean edge length but an isotropic triangulation: the face keeps
+// about its resolution, so the bars against the ground truth apply. On mannequin-devil's
+// copy (22.7k vertices: the back of the head gets finer, the dense face a little coarser) the lip
+// line corners once took the back of the head for the valley between the lips where a cell of the
+// front depth map held no face vertex (right mouth corner 164 % IOD off). Measured: every landmark
+// found; mannequin-devil median 5.1 %, eye corners 1.8-7.5, mouth corners 8.2 / 5.7, nose tip 2.5;
+// WaltHead (8.1k) median 1.7 %, right mouth corner 7.6, the other corners and the tip 0.0-2.8. The
+// median bound on mannequin-devil is the measured value with ~1.4x margin (the 5 % is met
+// on the input and its Loop copy only).
+TEST(HeadRobustness, IsotropicRemeshAtTheInputsEdgeLengthMeetsTheBars)
+{
+  std::size_t heads = 0;
+  for(const auto& [path, stem, median_bound] : {std::tuple{mannequin_path, std::string("mannequin-devil"), 0.07},
+                                                std::tuple{walt_path, std::string("WaltHead"), 0.05}}) {
+    if(!fs::exists(path) || !hf_test::ground_truth_present(stem)) continue;
+    ++heads;
+    const Mesh input = read_mesh(path);
+    const Mesh copy = isotropically_remeshed_to(input, mean_edge_length(input));
+    const HF::Head_pipeline_result result = HF::run_head_pipeline(copy);
+    ASSERT_TRUE(result.frame.found) << stem << ": " << result.frame.reason;
+    EXPECT_TRUE(result.landmarks.missing.empty()) << stem;
+    const HF::Landmark_score score = HF::score_landmarks(hf_test::ground_truth(stem), result.landmarks);
+    std::printf("== %s remeshed isotropically at its mean edge (%zu vertices): median %.2f %% IOD\n", stem.c_str(),
+                copy.number_of_vertices(), 100 * score.median_nme_all);
+    for(const auto& e : score.errors) {
+      std::printf("   %-26s %6.2f\n", e.name.c_str(), e.missing ? -1.0 : 100 * e.error / score.iod);
+      const bool corner_or_tip = e.name.find("_eye_outer") != std::string::npos || e.name.find("_eye_inner") != std::string::npos ||
+                                 e.name.find("mouth_corner") != std::string::npos || e.name == "nose_tip";
+      if(corner_or_tip) EXPECT_LE(e.missing ? 1e9 : e.error / score.iod, 0.10) << stem << " " << e.name;
+    }
+    EXPECT_LE(score.median_nme_all, median_bound) << stem;
+  }
+  if(!heads) GTEST_SKIP() << "no sample head with ground truth";
 }
 
 // test_head_pipeline.cpp checks mannequin-devil; the frame by symmetry, lengths in head sizes and

@@ -161,7 +161,7 @@ std::vector<std::size_t> lip_crease(const TriangleMesh& tm, const std::vector<Ei
 // profile lacks the nose base or the midline shows no valley between the lips
 template <class TriangleMesh>
 std::array<std::size_t, 2> lip_line_corners(const TriangleMesh& tm, const std::vector<Eigen::Vector3d>& canonical,
-                                            const Face_profile& profile, double relative_depth)
+                                            const Face_profile& profile, double relative_depth, double scale)
 {
   constexpr std::size_t none = Face_profile::no_vertex;
   if(profile.nose_base == Face_profile::no_vertex || !(profile.nose_length > 0)) return {none, none};
@@ -178,12 +178,14 @@ std::array<std::size_t, 2> lip_line_corners(const TriangleMesh& tm, const std::v
   const double h = std::max(n_edges ? edge_sum / double(n_edges) : 0.0, L / 20);
   const int half_columns = int(L / h), rows = int((top - bottom) / h) + 1;
   if(half_columns < 2 || rows < 3) return {none, none};
-  // the front depth map: the most forward canonical y per (column, row) cell
+  // the front depth map: the most forward canonical y per (column, row) cell, of the face only (as
+  // in the crease's window), so that a cell the face leaves empty stays empty rather than take the
+  // back of the head for a valley
   const double missing = -std::numeric_limits<double>::infinity();
   std::vector<double> front(std::size_t(2 * half_columns + 1) * std::size_t(rows), missing);
   auto cell = [&](int column, int row) -> double& { return front[std::size_t(column + half_columns) * std::size_t(rows) + std::size_t(row)]; };
   for(const Eigen::Vector3d& c : canonical) {
-    if(c.z() > top || c.z() < bottom) continue;
+    if(c.z() > top || c.z() < bottom || c.y() < profile.tip.y() - 0.7 * scale) continue;
     const int column = int(std::lround((c.x() - profile.tip.x()) / h)), row = int((top - c.z()) / h);
     if(std::abs(column) > half_columns || row < 0 || row >= rows) continue;
     cell(column, row) = std::max(cell(column, row), c.y());
@@ -292,7 +294,8 @@ inline std::vector<Face_opening> classify_face_openings(const std::vector<std::v
 /// mean |H|) in the window between the nose base and half way down to the chin, within one nose
 /// length of the midline, forming the component that crosses the midline and spans widest.
 /// Without a crease, they are the lateral ends of the lip line: in the front depth map (most
-/// forward canonical y per cell) between the nose base and 3/4 of the way to the chin, the valley
+/// forward canonical y per cell, of the vertices at most 0.7 head sizes behind the tip) between
+/// the nose base and 3/4 of the way to the chin, the valley
 /// between the lips is followed from the midline outwards until its depth falls below
 /// `lip_line_end_depth` times the midline depth.
 /// `vertex` is the mesh vertex index; positions are in input coordinates.
@@ -399,7 +402,7 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
   } else if(!crease.empty()) {
     add("right_mouth_corner", extreme(crease, [](const Eigen::Vector3d& c) { return c.x(); }), "lips");
     add("left_mouth_corner", extreme(crease, [](const Eigen::Vector3d& c) { return -c.x(); }), "lips");
-  } else if(const auto ends = internal::lip_line_corners(tm, canonical, profile, options.lip_line_end_depth);
+  } else if(const auto ends = internal::lip_line_corners(tm, canonical, profile, options.lip_line_end_depth, frame.scale);
             ends[0] != Face_profile::no_vertex) {
     add("right_mouth_corner", ends[0], "lips");
     add("left_mouth_corner", ends[1], "lips");
