@@ -99,6 +99,14 @@ Resolution run_at(const std::string& name, const Mesh& mesh)
   return {name, mesh.number_of_vertices(), result.areas.k, result.areas.k_rule, result.landmarks};
 }
 
+// the mean of the spreads (IODs) over the landmarks found at every resolution
+double mean_spread(const std::map<std::string, double>& spread)
+{
+  double sum = 0;
+  for(const auto& entry : spread) sum += entry.second;
+  return spread.empty() ? std::numeric_limits<double>::infinity() : sum / double(spread.size());
+}
+
 // the largest distance, in IODs, between the positions of each landmark found at every resolution;
 // a landmark missing at some resolution is absent from the map and listed in `not_everywhere`
 std::map<std::string, double> print_resolution_table(const std::string& head, const std::vector<Resolution>& runs, double iod,
@@ -133,6 +141,9 @@ std::map<std::string, double> print_resolution_table(const std::string& head, co
     if(everywhere) spread[name] = worst, std::printf(" %7.2f\n", 100 * worst);
     else not_everywhere.push_back(name), std::printf("       -\n");
   }
+  std::size_t below_bar = 0;
+  for(const auto& entry : spread) below_bar += entry.second < 0.05;
+  std::printf("   mean over the %zu landmarks found everywhere %.2f %%, %zu within 5 %%\n", spread.size(), 100 * mean_spread(spread), below_bar);
   for(const auto& r : runs) std::printf("   %s: %zu vertices, k %u (%s), %zu landmarks\n", r.name.c_str(), r.vertices, r.k, r.k_rule.c_str(),
                                      r.landmarks.landmarks.size());
   return spread;
@@ -207,6 +218,15 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   for(const char* name : {"right_eye_inner", "left_eye_inner"}) EXPECT_LT(spread_of(spread, name), 0.10) << name;
   for(const char* name : {"right_ear_bottom", "left_ear_bottom"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   for(const char* name : {"right_ear_top", "left_ear_top"}) EXPECT_LT(spread_of(spread, name), 0.22) << name;
+  // the closed mouth's lip line is the stomion of each slab's profile (measured 3.3 % on the midline,
+  // 7.3 / 10.1 at the sides; the two margin paths it replaced were 23-30 % apart) and the lower
+  // vermilion border stays above the labiomental fold (1.4-6.5 %)
+  for(const char* name : {"upper_lip_bottom_mid", "lower_lip_top_mid"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
+  // all 53: measured 8.1 % on average (10.8 before the stomion and the auricle's box), 20 within 5 %
+  EXPECT_LT(mean_spread(spread), 0.11);
+  for(const char* side : {"right", "left"})
+    for(const char* line : {"upper_lip_bottom_", "lower_lip_top_"}) EXPECT_LT(spread_of(spread, line + std::string(side)), 0.15) << line << side;
+  for(const char* name : {"lower_lip_bottom_right", "lower_lip_bottom_mid", "lower_lip_bottom_left"}) EXPECT_LT(spread_of(spread, name), 0.09) << name;
   // against the ground truth: the input and its Loop copy meet the median bar (measured 4.85
   // and 4.72 %), the isotropic copy does not (6.9 %)
   const std::vector<double> medians = medians_against_truth("mannequin-devil", runs);
@@ -249,9 +269,15 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(spread_of(spread, name), 0.11) << name;
   for(const char* name : {"right_ear_bottom", "left_ear_bottom"}) EXPECT_LT(spread_of(spread, name), 0.10) << name;
   for(const char* name : {"right_ear_top", "left_ear_top"}) EXPECT_LT(spread_of(spread, name), 0.175) << name;
+  // the ear area merged with the hair: only its part in the auricle's box counts (left upper back
+  // 6.5 %, 23 % before the box; the right one stays 33 %, the box reaching into the hair behind)
+  EXPECT_LT(spread_of(spread, "left_ear_upper_back"), 0.09);
+  // all 53: measured 6.5 % on average (7.8 before the stomion and the auricle's box), 26 within 5 %
+  EXPECT_LT(mean_spread(spread), 0.09);
   // against the ground truth every resolution meets the median bar (measured 0.0, 1.9, 4.2 %)
-  if(hf_test::ground_truth_present("WaltHead"))
+  if(hf_test::ground_truth_present("WaltHead")) {
     for(double median : medians_against_truth("WaltHead", runs)) EXPECT_LE(median, 0.05);
+  }
   EXPECT_EQ(runs[0].k_rule, "seed_table");
   EXPECT_EQ(runs[0].k, 5u);
   for(std::size_t i : {1, 2}) EXPECT_EQ(runs[i].k_rule, "radius") << runs[i].name;
@@ -282,12 +308,14 @@ TEST(HeadRobustness, IsotropicRemeshAtTheInputsEdgeLengthMeetsTheBars)
     EXPECT_TRUE(result.landmarks.missing.empty()) << stem;
     const HF::Landmark_score score = HF::score_landmarks(hf_test::ground_truth(stem), result.landmarks);
     std::printf("== %s remeshed isotropically at its mean edge (%zu vertices): median %.2f %% IOD\n", stem.c_str(),
-                copy.number_of_vertices(), 100 * score.median_nme_all);
+                std::size_t(copy.number_of_vertices()), 100 * score.median_nme_all);
     for(const auto& e : score.errors) {
       std::printf("   %-26s %6.2f\n", e.name.c_str(), e.missing ? -1.0 : 100 * e.error / score.iod);
       const bool corner_or_tip = e.name.find("_eye_outer") != std::string::npos || e.name.find("_eye_inner") != std::string::npos ||
                                  e.name.find("mouth_corner") != std::string::npos || e.name == "nose_tip";
-      if(corner_or_tip) EXPECT_LE(e.missing ? 1e9 : e.error / score.iod, 0.10) << stem << " " << e.name;
+      if(corner_or_tip) {
+        EXPECT_LE(e.missing ? 1e9 : e.error / score.iod, 0.10) << stem << " " << e.name;
+      }
     }
     EXPECT_LE(score.median_nme_all, median_bound) << stem;
   }
