@@ -222,7 +222,11 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   // 7.3 / 10.1 at the sides; the two margin paths it replaced were 23-30 % apart) and the lower
   // vermilion border stays above the labiomental fold (1.4-6.5 %)
   for(const char* name : {"upper_lip_bottom_mid", "lower_lip_top_mid"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
-  // all 53: measured 8.1 % on average (10.8 before the stomion and the auricle's box), 20 within 5 %
+  // the nostrils stay out of the columella's reach: measured 7.7 / 4.6 % (the Loop copy's right one
+  // lay on the upper lip below the low nose base before, 16.5 %)
+  for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(spread_of(spread, name), 0.11) << name;
+  // all 53: measured 7.9 % on average (10.8 before the stomion, the auricle's box and the nostrils'
+  // least lateral distance), 20 within 5 %
   EXPECT_LT(mean_spread(spread), 0.11);
   for(const char* side : {"right", "left"})
     for(const char* line : {"upper_lip_bottom_", "lower_lip_top_"}) EXPECT_LT(spread_of(spread, line + std::string(side)), 0.15) << line << side;

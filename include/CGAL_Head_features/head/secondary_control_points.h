@@ -62,6 +62,10 @@ struct Secondary_control_point_options {
   /// the canon holds within about a quarter (Farkas, Hreczko, Kolar and Munro 1985): a nose feature vertex
   /// up to this multiple of the half width out is still taken for the nostril.
   double nostril_lateral_tolerance = 1.25;
+  /// a nostril point lies at least this share of the nose's half width (above) from the midline: the
+  /// nostril's lateral end is beyond the columella and the nostril's inner half; the annotated
+  /// points of the three sample heads lie at 0.50-0.89 of the inner corners' half distance.
+  double nostril_min_lateral = 0.3;
 };
 
 namespace internal {
@@ -378,7 +382,8 @@ inline std::vector<std::string> secondary_control_point_names()
 ///   forward midline vertices at the heights half way from the tip to the root, half way from
 ///   the tip to the subnasale, and of the upper lids' 1/3 and 2/3 points; the nostrils are the
 ///   nose-area feature vertices (or rim vertices of a nostril hole within half a nose length of
-///   the midline) farthest lateral plus down from the tip; when that vertex lies farther from the
+///   the midline) farthest lateral plus down from the tip, at least `nostril_min_lateral` of the
+///   nose's half width from the midline; when that vertex lies farther from the
 ///   midline than the inner eye corners (or `nostril_max_lateral` L without them), i.e. on the
 ///   cheek (beyond `nostril_lateral_tolerance` times it), the most lateral vertex within that half
 ///   width that is concave seen from the front (behind the mean of its neighbours), between the
@@ -401,7 +406,7 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
   if(areas.size() != n || evaluation.size() != n)
     throw Invalid_input("find_secondary_control_points: one area and one evaluation per vertex expected");
   if(!(options.margin_search_width > 0) || !(options.max_opening_perimeter > 0) || !(options.feature_floor > 0) ||
-     !(options.lip_search_height > 0) || !(options.stomion_search_height > 0) || !(options.ear_rim_fraction > 0 && options.ear_rim_fraction <= 1))
+     !(options.lip_search_height > 0) || !(options.stomion_search_height > 0) || !(options.nostril_min_lateral >= 0) || !(options.ear_rim_fraction > 0 && options.ear_rim_fraction <= 1))
     throw Invalid_input("find_secondary_control_points: the options must be positive (ear_rim_fraction at most 1)");
   const internal::Secondary_mesh m = internal::make_secondary_mesh(tm, Geometry::vertex_point_map(tm, np), frame);
   const auto& c = m.canonical;
@@ -612,23 +617,25 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
         landmarks.missing.push_back({name, "the nose area was not found (" + std::to_string(nose_members.size()) + " vertices)"});
         continue;
       }
-      // lateral-inferior: between the tip and a little below the base, on this side
-      const double length = std::max(profile.tip.z() - profile.base.z(), m.mean_edge);
-      std::size_t best = none;
-      double best_score = -std::numeric_limits<double>::infinity();
-      for(std::size_t i : features) {
-        const double dx = sign * (c[i].x() - profile.tip.x()), dz = c[i].z() - profile.tip.z();
-        if(dx <= 0 || c[i].z() > profile.tip.z() || c[i].z() < profile.base.z() - 0.5 * length) continue;
-        if(const double score = dx - dz; score > best_score) best_score = score, best = i;
-      }
-      // well beyond the nose's half width the feature vertex is on the cheek: the alar base is then
-      // the lateral end of the concave crease around the ala between the tip and subnasale heights
-      // (a vertex concave seen from the front lies behind the mean of its neighbours), within the half width
       double max_lateral = options.nostril_max_lateral * std::max(profile.nose_length, m.mean_edge);
       if(!inner_corner_offsets.empty()) {
         max_lateral = 0;
         for(double d : inner_corner_offsets) max_lateral += d / double(inner_corner_offsets.size());
       }
+      // lateral-inferior: between the tip and a little below the base, on this side, and out of the
+      // columella's reach (nostril_min_lateral), so that the upper lip below a low base is not taken
+      const double length = std::max(profile.tip.z() - profile.base.z(), m.mean_edge);
+      std::size_t best = none;
+      double best_score = -std::numeric_limits<double>::infinity();
+      for(std::size_t i : features) {
+        const double dx = sign * (c[i].x() - profile.tip.x()), dz = c[i].z() - profile.tip.z();
+        if(dx < options.nostril_min_lateral * max_lateral || c[i].z() > profile.tip.z() || c[i].z() < profile.base.z() - 0.5 * length)
+          continue;
+        if(const double score = dx - dz; score > best_score) best_score = score, best = i;
+      }
+      // well beyond the nose's half width the feature vertex is on the cheek: the alar base is then
+      // the lateral end of the concave crease around the ala between the tip and subnasale heights
+      // (a vertex concave seen from the front lies behind the mean of its neighbours), within the half width
       if(best != none && sign * (c[best].x() - profile.tip.x()) > options.nostril_lateral_tolerance * max_lateral) {
         std::size_t crease = none;
         for(std::size_t i = 0; i < n; ++i) {
