@@ -80,6 +80,29 @@ TEST(EarPoints, SyntheticFlapTopAndBottomWithinOneEdge)
   }
 }
 
+// the helix top as a flat arc z = -0.02 y^2, sampled twice as densely in front as behind, with one
+// vertex near the back end lifted 0.001 above the arc's apex: that vertex is the highest, the apex
+// of the parabola fitted to the vertices within the tolerance is the one at y = 0
+TEST(EarPoints, TopIsTheApexOfAFlatArcNotItsHighestVertex)
+{
+  std::vector<Eigen::Vector3d> canonical;
+  for(double y = -1; y < 1.0001; y += y < 0 ? 0.05 : 0.1) canonical.emplace_back(0.5, y, -0.02 * y * y);
+  std::size_t lifted = 0;
+  for(std::size_t i = 0; i < canonical.size(); ++i)
+    if(std::abs(canonical[i].y() - 0.8) < std::abs(canonical[lifted].y() - 0.8)) lifted = i;
+  canonical[lifted].z() = 0.001;
+  std::vector<std::size_t> candidates(canonical.size());
+  for(std::size_t i = 0; i < candidates.size(); ++i) candidates[i] = i;
+  EXPECT_EQ(HF::internal::apex_of_extreme(canonical, candidates, 1, 0), lifted);
+  const std::size_t apex = HF::internal::apex_of_extreme(canonical, candidates, 1, 0.05);
+  EXPECT_NEAR(canonical[apex].y(), 0.0, 1e-9);
+  // the lobe bottom, mirrored, the same way
+  for(auto& c : canonical) c.z() = -c.z();
+  EXPECT_NEAR(canonical[HF::internal::apex_of_extreme(canonical, candidates, -1, 0.05)].y(), 0.0, 1e-9);
+  // a tolerance that leaves fewer than three candidates keeps the highest vertex
+  EXPECT_EQ(HF::internal::apex_of_extreme(canonical, candidates, -1, 1e-4), lifted);
+}
+
 TEST(EarPoints, SmoothHeadHasNoEar)
 {
   const Synthetic_head head = make_synthetic_head(false);
@@ -167,8 +190,8 @@ using hf_test::nme_of;
 } // namespace
 
 // WaltHead: the hair merges the right ear with the head's curvature area (no ear area) and the left
-// ear area with the neck; the shape rule finds both. Measured (% IOD): right top 3.7, bottom 4.1,
-// left top 7.5, bottom 4.1. The bounds are the task's 10 % IOD bar (an ear point of a scan with hair;
+// ear area with the neck; the shape rule finds both. Measured (% IOD): right top 5.7 (3.7 as the
+// highest vertex, before the apex of the helix's arc), bottom 4.1, left top 5.3 (7.5), bottom 4.1. The bounds are the task's 10 % IOD bar (an ear point of a scan with hair;
 // the annotators' own uncertainty is ~2 % IOD), tighter where the measurement leaves room. The right
 // bottom was 25.7 % while the nose root sat a bin too high: the ear band, placed by the profile,
 // then let the standing-out part run into the jaw below the lobe.
@@ -188,15 +211,16 @@ TEST(EarPoints, WaltHeadBothEarsFromTheirShape)
 }
 
 // mannequin-devil: its ears stand out less than 0.2 L (measured 0.18 / 0.23 L before the height
-// test), so the ear areas decide, as before this rule: 8.42 / 4.25 (right top / bottom) and
-// 4.20 / 8.21 % IOD (left). It must not get worse: bounds are those values rounded up.
+// test), so the ear areas decide, as before this rule: 2.41 / 4.25 (right top / bottom) and
+// 3.49 / 8.21 % IOD (left); the tops were 8.42 and 4.20 as the highest feature vertex, before the
+// apex of the helix's arc. It must not get worse: bounds are those values rounded up.
 TEST(EarPoints, MannequinEarsNoWorse)
 {
   const Real_head head = run_real_head(fs::path(HF_SAMPLES_DIR) / "mannequin-devil.off", "mannequin-devil");
   if(!head.available) GTEST_SKIP() << "mannequin-devil or its ground truth is missing";
-  EXPECT_LT(nme_of(head.score, "right_ear_top"), 0.085);
+  EXPECT_LT(nme_of(head.score, "right_ear_top"), 0.025);
   EXPECT_LT(nme_of(head.score, "right_ear_bottom"), 0.043);
-  EXPECT_LT(nme_of(head.score, "left_ear_top"), 0.043);
+  EXPECT_LT(nme_of(head.score, "left_ear_top"), 0.035);
   EXPECT_LT(nme_of(head.score, "left_ear_bottom"), 0.083);
   // nostrils: 2.60 / 2.43 % IOD before and after
   EXPECT_LT(nme_of(head.score, "right_nostril"), 0.027);

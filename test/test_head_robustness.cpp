@@ -196,8 +196,8 @@ Mesh rotated_scaled_translated(Mesh mesh)
 // 22 % and 22 %). Measured (mannequin-devil, IOD 13.39): nose tip 3.6 %, nose root 3.2 (8.1 before
 // the root was refined between bins), chin 3.4, mouth corners 2.6 / 5.1 (27-31 before a lip crease
 // had to reach both sides), inner eye corners 2.1 / 6.9, outer 10.4 / 17.7 (on the isotropic copy the
-// closed fissure is less concave than the fold below it), ear bottoms 3.4 / 3.5, tops 12.5 / 15.6; the
-// isotropic copy's profile has no valley under the nose, so its nose base is the corner behind the
+// closed fissure is less concave than the fold below it), ear bottoms 3.4 / 3.5, tops 10.8 / 3.2
+// (12.5 / 15.6 before the apex of the helix's arc); the isotropic copy's profile has no valley under the nose, so its nose base is the corner behind the
 // front hull (area_separation.h), which gives it its chin and ears (missing before). Against the
 // ground truth all 26 landmarks are found at every resolution. Bounds: the measured spreads with
 // about 1.4x margin.
@@ -217,7 +217,9 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(spread_of(spread, name), 0.075) << name;
   for(const char* name : {"right_eye_inner", "left_eye_inner"}) EXPECT_LT(spread_of(spread, name), 0.10) << name;
   for(const char* name : {"right_ear_bottom", "left_ear_bottom"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
-  for(const char* name : {"right_ear_top", "left_ear_top"}) EXPECT_LT(spread_of(spread, name), 0.22) << name;
+  // the ear tops at the apex of the helix's flat arc: 3.2 / 10.8 % (15.6 / 12.5 as the highest vertex)
+  EXPECT_LT(spread_of(spread, "right_ear_top"), 0.05);
+  EXPECT_LT(spread_of(spread, "left_ear_top"), 0.15);
   // the closed mouth's lip line is the stomion of each slab's profile (measured 3.3 % on the midline,
   // 7.3 / 10.1 at the sides; the two margin paths it replaced were 23-30 % apart) and the lower
   // vermilion border stays above the labiomental fold (1.4-6.5 %)
@@ -225,14 +227,14 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   // the nostrils stay out of the columella's reach: measured 7.7 / 4.6 % (the Loop copy's right one
   // lay on the upper lip below the low nose base before, 16.5 %)
   for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(spread_of(spread, name), 0.11) << name;
-  // all 53: measured 7.9 % on average (10.8 before the stomion, the auricle's box and the nostrils'
-  // least lateral distance), 20 within 5 %
+  // all 53: measured 7.5 % on average (10.8 before the stomion, the auricle's box, the nostrils'
+  // least lateral distance and the ear tops' apex), 20 within 5 %
   EXPECT_LT(mean_spread(spread), 0.11);
   for(const char* side : {"right", "left"})
     for(const char* line : {"upper_lip_bottom_", "lower_lip_top_"}) EXPECT_LT(spread_of(spread, line + std::string(side)), 0.15) << line << side;
   for(const char* name : {"lower_lip_bottom_right", "lower_lip_bottom_mid", "lower_lip_bottom_left"}) EXPECT_LT(spread_of(spread, name), 0.09) << name;
-  // against the ground truth: the input and its Loop copy meet the median bar (measured 4.85
-  // and 4.72 %), the isotropic copy does not (6.9 %)
+  // against the ground truth: the input and its Loop copy meet the median bar (measured 4.77
+  // and 3.96 %), the isotropic copy does not (6.9 %)
   const std::vector<double> medians = medians_against_truth("mannequin-devil", runs);
   EXPECT_LE(medians[0], 0.05);
   EXPECT_LE(medians[1], 0.05);
@@ -253,7 +255,7 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
 // open mouth leaves a gap in the copy's midline profile whose inside was taken for the nose base
 // (mouth corners 44-53 % and chin 20 % apart); the base is now looked for above that gap. The ears
 // come from the shape of the head side (the ear areas merge with the hair) at every resolution: tops
-// within 9.8 % (left) and 12.5 % (right), bottoms within 4.5 (left) and 7.2 % (right; 27.6 before the
+// within 8.5 % (left) and 11.6 % (right; 9.8 / 12.5 before the apex of the helix's arc), bottoms within 4.5 (left) and 7.2 % (right; 27.6 before the
 // root's refinement). Bounds: the measured spreads with about 1.4x margin.
 TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
 {
@@ -272,11 +274,13 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   EXPECT_LT(spread_of(spread, "chin"), 0.05);
   for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(spread_of(spread, name), 0.11) << name;
   for(const char* name : {"right_ear_bottom", "left_ear_bottom"}) EXPECT_LT(spread_of(spread, name), 0.10) << name;
-  for(const char* name : {"right_ear_top", "left_ear_top"}) EXPECT_LT(spread_of(spread, name), 0.175) << name;
+  // the ear tops at the apex of the helix's arc: 11.6 / 8.5 % (12.5 / 9.8 as the highest vertex)
+  for(const char* name : {"right_ear_top", "left_ear_top"}) EXPECT_LT(spread_of(spread, name), 0.165) << name;
   // the ear area merged with the hair: only its part in the auricle's box counts (left upper back
   // 6.5 %, 23 % before the box; the right one stays 33 %, the box reaching into the hair behind)
   EXPECT_LT(spread_of(spread, "left_ear_upper_back"), 0.09);
-  // all 53: measured 6.5 % on average (7.8 before the stomion and the auricle's box), 26 within 5 %
+  // all 53: measured 6.0 % on average (7.8 before the stomion, the auricle's box and the ear tops'
+  // apex), 27 within 5 %
   EXPECT_LT(mean_spread(spread), 0.09);
   // against the ground truth every resolution meets the median bar (measured 0.0, 1.9, 4.2 %)
   if(hf_test::ground_truth_present("WaltHead")) {
@@ -294,7 +298,7 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
 // copy (22.7k vertices: the back of the head gets finer, the dense face a little coarser) the lip
 // line corners once took the back of the head for the valley between the lips where a cell of the
 // front depth map held no face vertex (right mouth corner 164 % IOD off). Measured: every landmark
-// found; mannequin-devil median 5.1 %, eye corners 1.8-7.5, mouth corners 8.2 / 5.7, nose tip 2.5;
+// found; mannequin-devil median 4.7 %, eye corners 1.8-7.5, mouth corners 8.2 / 5.7, nose tip 2.5;
 // WaltHead (8.1k) median 1.7 %, right mouth corner 7.6, the other corners and the tip 0.0-2.8. The
 // median bound on mannequin-devil is the measured value with ~1.4x margin (the 5 % is met
 // on the input and its Loop copy only).

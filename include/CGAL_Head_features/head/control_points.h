@@ -284,7 +284,8 @@ inline std::vector<Face_opening> classify_face_openings(const std::vector<std::v
 /// finds the control points: nose_tip, nose_root and chin from `profile`; the outer and inner
 /// corner of each eye as the feature vertices of the eye area farthest from and closest to the
 /// symmetry plane; the mouth corners as the lips' feature vertices farthest right and left; the
-/// top and bottom of each ear as the highest and lowest feature vertex of its area at ear height,
+/// top and bottom of each ear as the highest (at the apex of the helix's arc,
+/// `Ear_point_options::extreme_plateau`) and lowest feature vertex of its area at ear height,
 /// unless that area is missing or one of them lies farther than `ear_shape_agreement` L from the
 /// part of the head side standing out of the skull (`find_ear_points()`): then that part's highest
 /// and lowest vertex. Eye and
@@ -448,7 +449,7 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
       }
       if(problem.empty() && features.empty()) problem = "the " + side + " ear area has no feature vertex";
       if(problem.empty()) {
-        top = extreme(features, [](const Eigen::Vector3d& c) { return c.z(); });
+        top = internal::apex_of_extreme(canonical, features, 1, options.ear_shape.extreme_plateau * profile.nose_length);
         bottom = extreme(features, [](const Eigen::Vector3d& c) { return -c.z(); });
       }
     }

@@ -46,6 +46,12 @@ struct Ear_point_options {
   double min_head_behind = 0.3;
   /// the lobe bottom lies at most this far behind the helix top (the ear leans back; see `find_ear_points()`).
   double max_lobe_behind_top = 0.15;
+  /// the top is the apex, seen from the side, of a parabola fitted to the vertices within this many
+  /// nose lengths of the highest one (`internal::apex_of_extreme()`); 0 takes that vertex itself.
+  /// The helix top is a flat arc: its highest vertex moved by up to 16 % IOD along it between
+  /// resolutions of mannequin-devil (3 % with the apex). The lobe bottom keeps its lowest vertex:
+  /// the apex there moved WaltHead's right one from 4.1 to 7.4 % IOD off the ground truth.
+  double extreme_plateau = 0.1;
 };
 
 /// \ingroup HF_head
@@ -59,6 +65,44 @@ struct Ear_points {
 };
 
 namespace internal {
+
+/// the apex of the flat extreme of `candidates` in canonical height z, seen along x: the candidate
+/// nearest, in (y, z), to the apex of the parabola z(y) fitted by least squares to the candidates
+/// within `tolerance` of the highest (`sign` = 1) or lowest (-1) one, the apex kept within their
+/// front-to-back extent. The highest vertex itself when fewer than three are that high or the fit
+/// is not curved the right way.
+inline std::size_t apex_of_extreme(const std::vector<Eigen::Vector3d>& canonical, const std::vector<std::size_t>& candidates, double sign,
+                                   double tolerance)
+{
+  std::size_t extreme = Face_profile::no_vertex;
+  for(std::size_t i : candidates)
+    if(extreme == Face_profile::no_vertex || sign * canonical[i].z() > sign * canonical[extreme].z()) extreme = i;
+  if(extreme == Face_profile::no_vertex || !(tolerance > 0)) return extreme;
+  const Eigen::Vector3d& e = canonical[extreme];
+  std::vector<std::size_t> plateau;
+  for(std::size_t i : candidates)
+    if(sign * (e.z() - canonical[i].z()) <= tolerance) plateau.push_back(i);
+  if(plateau.size() < 3) return extreme;
+  // z - e.z = a + b u + c u^2 with u = (y - e.y) / tolerance, so the normal equations stay conditioned
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  double u_min = 0, u_max = 0;
+  for(std::size_t i : plateau) {
+    const double u = (canonical[i].y() - e.y()) / tolerance;
+    const Eigen::Vector3d t(1, u, u * u);
+    normal += t * t.transpose(), rhs += t * ((canonical[i].z() - e.z()) / tolerance);
+    u_min = std::min(u_min, u), u_max = std::max(u_max, u);
+  }
+  const Eigen::Vector3d abc = normal.ldlt().solve(rhs);
+  if(!abc.allFinite() || !(sign * abc.z() < 0)) return extreme;
+  const double u = std::clamp(-abc.y() / (2 * abc.z()), u_min, u_max);
+  const Eigen::Vector2d apex(e.y() + u * tolerance, e.z() + tolerance * (abc.x() + abc.y() * u + abc.z() * u * u));
+  std::size_t best = extreme;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for(std::size_t i : plateau)
+    if(const double d = (Eigen::Vector2d(canonical[i].y(), canonical[i].z()) - apex).squaredNorm(); d < best_distance) best_distance = d, best = i;
+  return best;
+}
 
 // the side depth map of one side, seen along x: per (y, z) cell the largest sign * x
 struct Side_depth_map {
@@ -225,12 +269,12 @@ inline Ear_points ear_points_from_canonical(const std::vector<Eigen::Vector3d>& 
     // a vertex of the part's cells belongs to the auricle when it stands out itself (not the skull beneath it)
     if(sign * (c.x() - midline) - envelope(c.y(), c.z()) < options.min_protrusion * L) continue;
     ear.part.push_back(i);
-    if(ear.top == Face_profile::no_vertex || c.z() > canonical[ear.top].z()) ear.top = i;
   }
   if(ear.part.empty()) {
     ear.problem = "the part standing out of the head side holds no vertex beyond the envelope";
     return ear;
   }
+  ear.top = apex_of_extreme(canonical, ear.part, 1, options.extreme_plateau * L);
   // the auricle's long axis leans back from the vertical by ~15-30 degrees (Farkas 1994), so the lobe
   // is level with or in front of the helix top; part vertices lower down and farther back belong
   // to the neck or jaw the part merged with
@@ -252,9 +296,9 @@ inline Ear_points ear_points_from_canonical(const std::vector<Eigen::Vector3d>& 
 /// x = f(y, z) fitted robustly (cells standing out are dropped and the fit repeated); the ear is
 /// the most voluminous 4-connected set of cells beyond it by `min_protrusion` L that peaks beyond
 /// `min_peak_protrusion` L, is at least `min_height` L tall and has head side `min_head_behind` L
-/// behind it; the top is its highest vertex standing out, the bottom its lowest one at most
-/// `max_lobe_behind_top` L behind the top. Lengths are in L, so the rule is scale and rotation
-/// equivariant through the frame.
+/// behind it; the top is the apex of its highest vertices standing out (the helix's flat arc,
+/// `extreme_plateau`), the bottom its lowest one at most `max_lobe_behind_top` L behind the top.
+/// Lengths are in L, so the rule is scale and rotation equivariant through the frame.
 /// Without such a part `problem` says why and nothing is invented.
 template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Ear_points find_ear_points(const TriangleMesh& tm, const Head_frame& frame, const Face_profile& profile, bool right_side,
@@ -262,7 +306,7 @@ Ear_points find_ear_points(const TriangleMesh& tm, const Head_frame& frame, cons
 {
   if(!(options.band_margin >= 0) || !(options.min_behind_tip >= 0) || !(options.max_behind_tip > options.min_behind_tip) ||
      !(options.min_protrusion > 0) || !(options.min_peak_protrusion >= options.min_protrusion) || !(options.min_height > 0) ||
-     !(options.min_head_behind >= 0) || !(options.max_lobe_behind_top >= 0))
+     !(options.min_head_behind >= 0) || !(options.max_lobe_behind_top >= 0) || !(options.extreme_plateau >= 0))
     throw Invalid_input("find_ear_points: the options must be positive, max_behind_tip > min_behind_tip and "
                         "min_peak_protrusion >= min_protrusion");
   using Geometry = internal::Mesh_geometry<TriangleMesh, NamedParameters>;
