@@ -114,27 +114,35 @@ inline Front_profile front_profile(const std::vector<Eigen::Vector3d>& canonical
   return p;
 }
 
-// the deepest concavity of a profile: the bin whose front lies farthest behind the lower of the
-// highest fronts on either side of it (a valley between two ridges, e.g. the sellion between the
-// nose and the forehead); bins without vertices (holes) are skipped, and a valley no deeper than
-// `min_depth` is none
+// the deepest concavity of a profile given as its front per bin (-infinity where a bin is empty):
+// among the filled bins in [window_first, window_last), the one whose front lies farthest behind the
+// lower of the highest fronts on either side of it (a valley between two ridges, e.g. the sellion
+// between the nose and the forehead), deeper than `min_depth`; `front.size()` when there is none
+inline std::size_t deepest_valley_bin(const std::vector<double>& front, double min_depth = 0, std::size_t window_first = 0,
+                                      std::size_t window_last = std::numeric_limits<std::size_t>::max())
+{
+  const std::size_t n = front.size();
+  if(n == 0) return n;
+  const double empty = -std::numeric_limits<double>::infinity();
+  std::vector<double> left(n, empty), right(n, empty);
+  for(std::size_t b = 1; b < n; ++b) left[b] = std::max(left[b - 1], front[b - 1]);
+  for(std::size_t b = n - 1; b-- > 0;) right[b] = std::max(right[b + 1], front[b + 1]);
+  double best = min_depth;
+  std::size_t valley = n;
+  for(std::size_t b = window_first; b < std::min(n, window_last); ++b) {
+    if(front[b] == empty) continue;
+    const double depth = std::min(left[b], right[b]) - front[b];
+    if(std::isfinite(depth) && depth > best) best = depth, valley = b;
+  }
+  return valley;
+}
+
+// the vertex of the deepest valley of a midline profile (see `deepest_valley_bin()`); bins without
+// vertices (holes) are skipped, and a valley no deeper than `min_depth` is none
 inline std::size_t deepest_valley(const Front_profile& p, double min_depth = 0)
 {
-  const std::size_t n = p.front.size();
-  std::vector<double> left(n, -std::numeric_limits<double>::infinity()), right = left;
-  for(std::size_t b = 1; b < n; ++b) left[b] = std::max(left[b - 1], p.front[b - 1]);
-  for(std::size_t b = n - 1; b-- > 0;) right[b] = std::max(right[b + 1], p.front[b + 1]);
-  double best = min_depth;
-  std::size_t vertex = Face_profile::no_vertex;
-  for(std::size_t b = 0; b < n; ++b) {
-    if(p.vertex[b] == Face_profile::no_vertex) continue;
-    const double depth = std::min(left[b], right[b]) - p.front[b];
-    if(std::isfinite(depth) && depth > best) {
-      best = depth;
-      vertex = p.vertex[b];
-    }
-  }
-  return vertex;
+  const std::size_t b = deepest_valley_bin(p.front, min_depth);
+  return b == p.front.size() ? Face_profile::no_vertex : p.vertex[b];
 }
 
 // the midline vertex nearest to the bottom of the valley whose deepest bin holds `vertex`: the vertex

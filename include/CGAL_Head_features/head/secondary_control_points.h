@@ -308,26 +308,16 @@ inline Margins find_margins(const Secondary_mesh& m, std::size_t a, std::size_t 
   return margins;
 }
 
-/// the deepest dip of a front profile (the most forward vertex per height bin, top down,
-/// `no_vertex` where empty) over bins [first, last): among the bins in [window_first, window_last),
-/// the one whose vertex lies farthest behind the lower of the most forward vertices above and below
-/// it within [first, last); `last` when none lies behind both.
-inline std::size_t deepest_dip(const std::vector<Eigen::Vector3d>& canonical, const std::vector<std::size_t>& front, std::size_t first,
-                               std::size_t last, std::size_t window_first, std::size_t window_last)
+/// the deepest dip of a front profile (the most forward vertex per height bin, `no_vertex` where
+/// empty; `deepest_valley_bin()`) among the bins in [window_first, window_last); `front.size()` when
+/// none lies behind both its sides.
+inline std::size_t deepest_dip(const std::vector<Eigen::Vector3d>& canonical, const std::vector<std::size_t>& front,
+                               std::size_t window_first = 0, std::size_t window_last = std::numeric_limits<std::size_t>::max())
 {
-  if(last <= first) return last;
-  const double none = -std::numeric_limits<double>::infinity();
-  std::vector<double> above(front.size(), none), below(front.size(), none);
-  for(std::size_t k = first + 1; k < last; ++k)
-    above[k] = std::max(above[k - 1], front[k - 1] == Face_profile::no_vertex ? none : canonical[front[k - 1]].y());
-  for(std::size_t k = last - 1; k > first; --k)
-    below[k - 1] = std::max(below[k], front[k] == Face_profile::no_vertex ? none : canonical[front[k]].y());
-  std::size_t dip = last;
-  double deepest = 0;
-  for(std::size_t k = std::max(first, window_first); k < std::min(last, window_last); ++k)
-    if(front[k] != Face_profile::no_vertex)
-      if(const double depth = std::min(above[k], below[k]) - canonical[front[k]].y(); depth > deepest) deepest = depth, dip = k;
-  return dip;
+  std::vector<double> forward(front.size(), -std::numeric_limits<double>::infinity());
+  for(std::size_t k = 0; k < front.size(); ++k)
+    if(front[k] != Face_profile::no_vertex) forward[k] = canonical[front[k]].y();
+  return deepest_valley_bin(forward, 0, window_first, window_last);
 }
 
 /// the margin vertex nearest the plane orthogonal to the corner line at fraction t; the corners
@@ -498,12 +488,15 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       }
       // the front profile of the slab around the plane at t: per height bin, going from height
       // `from` toward `to`, the most forward vertex
+      std::vector<std::size_t> in_slab;
+      for(std::size_t i = 0; i < n; ++i)
+        if(c[i].y() > behind && std::abs(margins.line.along(c[i]) - p.t * width) <= 0.5 * slab) in_slab.push_back(i);
       auto front_profile = [&](double from, double to) {
         const double extent = std::abs(to - from), direction = to < from ? -1 : 1;
         std::vector<std::size_t> front(std::max<std::size_t>(1, std::size_t(std::ceil(extent / bin))), none);
-        for(std::size_t i = 0; i < n; ++i) {
+        for(std::size_t i : in_slab) {
           const double d = direction * (c[i].z() - from);
-          if(d > 0 && d < extent && c[i].y() > behind && std::abs(margins.line.along(c[i]) - p.t * width) <= 0.5 * slab)
+          if(d > 0 && d < extent)
             if(std::size_t& f = front[std::min(front.size() - 1, std::size_t(d / bin))]; f == none || c[i].y() > c[f].y()) f = i;
         }
         return front;
@@ -521,7 +514,7 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
         const double top = std::max(std::min(line_height + reach, nose_base), line_height + bin);
         const std::vector<std::size_t> front = front_profile(top, line_height - reach);
         auto bin_of = [&](double z) { return std::size_t(std::max(0.0, (top - z) / bin)); };
-        const std::size_t dip = internal::deepest_dip(c, front, 0, front.size(), bin_of(line_height + options.stomion_search_height * width),
+        const std::size_t dip = internal::deepest_dip(c, front, bin_of(line_height + options.stomion_search_height * width),
                                                       bin_of(line_height - options.stomion_search_height * width) + 1);
         if(dip != front.size()) upper = lower = front[dip];
       }
@@ -537,7 +530,7 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       // the profile beyond it, the superior labial sulcus above (below the nose base) and the
       // labiomental fold below, so that neither the columella nor a protruding chin is taken
       auto vermilion_border = [&](const std::vector<std::size_t>& front) {
-        const std::size_t fold = internal::deepest_dip(c, front, 0, front.size(), 0, front.size());
+        const std::size_t fold = internal::deepest_dip(c, front);
         std::size_t best = none;
         for(std::size_t k = 0; k < fold; ++k)
           if(front[k] != none && (best == none || c[front[k]].y() > c[best].y())) best = front[k];
