@@ -220,16 +220,22 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   // the ear tops at the apex of the helix's flat arc: 3.2 / 10.8 % (15.6 / 12.5 as the highest vertex)
   EXPECT_LT(spread_of(spread, "right_ear_top"), 0.05);
   EXPECT_LT(spread_of(spread, "left_ear_top"), 0.15);
-  // the closed mouth's lip line is the stomion of each slab's profile (measured 3.3 % on the midline,
-  // 7.3 / 10.1 at the sides; the two margin paths it replaced were 23-30 % apart) and the lower
-  // vermilion border stays above the labiomental fold (1.4-6.5 %)
+  // the closed mouth's lip line is the stomion of each slab's profile, refined to the bottom of its
+  // groove (measured 4.1 % on the midline, 4.0 / 10.2 at the sides; 3.3 and 7.3 / 10.1 at the dip's
+  // front vertex; the two margin paths it replaced were 23-30 % apart) and the lower vermilion border
+  // stays above the labiomental fold (2.8-8.2 %; 1.4-6.5 before the refinement, the left one 8.2 from 1.4)
   for(const char* name : {"upper_lip_bottom_mid", "lower_lip_top_mid"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   // the nostrils stay out of the columella's reach: measured 7.7 / 4.6 % (the Loop copy's right one
   // lay on the upper lip below the low nose base before, 16.5 %)
   for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(spread_of(spread, name), 0.11) << name;
-  // all 53: measured 7.5 % on average (10.8 before the stomion, the auricle's box, the nostrils'
-  // least lateral distance and the ear tops' apex), 20 within 5 %
-  EXPECT_LT(mean_spread(spread), 0.11);
+  // the upper vermilion border is the vertex farthest in front of the chord from the lip's edge to the
+  // nose base: measured 7.0 / 3.5 / 2.0 % (right / mid / left; 7.0 / 13.5 / 18.0 as the most forward
+  // vertex before the deepest dip)
+  for(const char* name : {"upper_lip_top_mid", "upper_lip_top_left"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
+  EXPECT_LT(spread_of(spread, "upper_lip_top_right"), 0.10);
+  // all 53: measured 7.0 % on average (10.8 before the stomion, the auricle's box, the nostrils'
+  // least lateral distance and the ear tops' apex; 7.5 before the upper vermilion's chord), 23 within 5 %
+  EXPECT_LT(mean_spread(spread), 0.10);
   for(const char* side : {"right", "left"})
     for(const char* line : {"upper_lip_bottom_", "lower_lip_top_"}) EXPECT_LT(spread_of(spread, line + std::string(side)), 0.15) << line << side;
   for(const char* name : {"lower_lip_bottom_right", "lower_lip_bottom_mid", "lower_lip_bottom_left"}) EXPECT_LT(spread_of(spread, name), 0.09) << name;
@@ -279,9 +285,12 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   // the ear area merged with the hair: only its part in the auricle's box counts (left upper back
   // 6.5 %, 23 % before the box; the right one stays 33 %, the box reaching into the hair behind)
   EXPECT_LT(spread_of(spread, "left_ear_upper_back"), 0.09);
-  // all 53: measured 6.0 % on average (7.8 before the stomion, the auricle's box and the ear tops'
-  // apex), 27 within 5 %
-  EXPECT_LT(mean_spread(spread), 0.09);
+  // the upper vermilion border (chord rule, as above): 6.6 / 3.4 / 2.6 % (11.7 / 12.0 / 5.0 before)
+  for(const char* name : {"upper_lip_top_mid", "upper_lip_top_left"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
+  EXPECT_LT(spread_of(spread, "upper_lip_top_right"), 0.095);
+  // all 53: measured 5.9 % on average (7.8 before the stomion, the auricle's box and the ear tops'
+  // apex; 6.0 before the upper vermilion's chord), 28 within 5 %
+  EXPECT_LT(mean_spread(spread), 0.085);
   // against the ground truth every resolution meets the median bar (measured 0.0, 1.9, 4.2 %)
   if(hf_test::ground_truth_present("WaltHead")) {
     for(double median : medians_against_truth("WaltHead", runs)) EXPECT_LE(median, 0.05);

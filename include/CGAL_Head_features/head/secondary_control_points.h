@@ -308,16 +308,21 @@ inline Margins find_margins(const Secondary_mesh& m, std::size_t a, std::size_t 
   return margins;
 }
 
-/// the deepest dip of a front profile (the most forward vertex per height bin, `no_vertex` where
-/// empty; `deepest_valley_bin()`) among the bins in [window_first, window_last); `front.size()` when
-/// none lies behind both its sides.
-inline std::size_t deepest_dip(const std::vector<Eigen::Vector3d>& canonical, const std::vector<std::size_t>& front,
-                               std::size_t window_first = 0, std::size_t window_last = std::numeric_limits<std::size_t>::max())
+/// the deepest dip of a front profile that starts at a lip line (the most forward vertex per height
+/// bin from there, `no_vertex` where empty; `deepest_valley_bin()`) behind the lip. On a closed mouth
+/// (`from_groove`) the first filled bin is the groove between the lips, and a dip whose side toward
+/// the lip line it is would be the groove's own wall. `front.size()` when there is none.
+inline std::size_t deepest_dip_beyond_lip(const std::vector<Eigen::Vector3d>& canonical, const std::vector<std::size_t>& front,
+                                          bool from_groove)
 {
   std::vector<double> forward(front.size(), -std::numeric_limits<double>::infinity());
+  bool groove = from_groove;
   for(std::size_t k = 0; k < front.size(); ++k)
-    if(front[k] != Face_profile::no_vertex) forward[k] = canonical[front[k]].y();
-  return deepest_valley_bin(forward, 0, window_first, window_last);
+    if(front[k] != Face_profile::no_vertex) {
+      if(!groove) forward[k] = canonical[front[k]].y();
+      groove = false;
+    }
+  return deepest_valley_bin(forward);
 }
 
 /// the margin vertex nearest the plane orthogonal to the corner line at fraction t; the corners
@@ -363,11 +368,12 @@ inline std::vector<std::string> secondary_control_point_names()
 ///   at t, t = 1/6, 1/3, 2/3, 5/6 from the outer corner.
 /// - Lips (between the mouth corners, t = 1/4, 1/2, 3/4 from the right one): the lip line (the
 ///   upper lip's lower edge and the lower lip's upper edge) is the halves of the opening's rim on
-///   an open mouth; on a closed one both are the stomion, the deepest dip of the front profile of
-///   a slab around the plane at t within `stomion_search_height` of the corner line (the lid-style
-///   margin paths where the profile has no dip). The vermilion borders are the most forward
-///   vertices of that profile between the lip line and the deepest dip beyond it: the superior
-///   labial sulcus (below the nose base) above, the labiomental fold below.
+///   an open mouth; on a closed one both are the stomion, the bottom of the deepest dip of the
+///   front profile of a slab around the plane at t within `stomion_search_height` of the corner
+///   line (the lid-style margin paths where the profile has no dip). The upper vermilion border is
+///   the profile vertex farthest in front of the chord from the lip's edge to the profile's end
+///   below the nose base; the lower one the most forward vertex between the lip line and the
+///   deepest dip below it, the labiomental fold.
 /// - Nose: subnasale = `profile.nose_base`; nose_middle, columella and nose_bridge are the most
 ///   forward midline vertices at the heights half way from the tip to the root, half way from
 ///   the tip to the subnasale, and of the upper lids' 1/3 and 2/3 points; the nostrils are the
@@ -512,11 +518,15 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
         const double line_height = (margins.line.first + p.t * width * margins.line.direction).z();
         const double reach = (options.stomion_search_height + options.lip_search_height) * width;
         const double top = std::max(std::min(line_height + reach, nose_base), line_height + bin);
-        const std::vector<std::size_t> front = front_profile(top, line_height - reach);
-        auto bin_of = [&](double z) { return std::size_t(std::max(0.0, (top - z) / bin)); };
-        const std::size_t dip = internal::deepest_dip(c, front, bin_of(line_height + options.stomion_search_height * width),
-                                                      bin_of(line_height - options.stomion_search_height * width) + 1);
-        if(dip != front.size()) upper = lower = front[dip];
+        // bins count up from the profile's bottom here, and the stomion is the slab vertex nearest the
+        // bottom of the parabola through the dip's bin and its neighbours (`valley_bottom_vertex()`,
+        // as for the nose root): a bin's front vertex sits on the groove's wall when the groove is
+        // narrower than a bin
+        const double bottom = line_height - reach, window = options.stomion_search_height * width;
+        const internal::Front_profile across = internal::front_profile(c, in_slab, bottom, top, bin);
+        auto bin_of = [&](double z) { return std::size_t(std::max(0.0, (z - bottom) / bin)); };
+        const std::size_t dip = internal::deepest_valley_bin(across.front, 0, bin_of(line_height - window), bin_of(line_height + window) + 1);
+        if(dip != across.front.size()) upper = lower = internal::valley_bottom_vertex(across, across.vertex[dip], c, in_slab);
       }
       if(upper == none) {
         upper = internal::margin_vertex_at(m, margins, margins.upper, p.t);
@@ -526,19 +536,46 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       add(std::string("upper_lip_bottom_") + p.suffix, upper, "lips", no_line);
       add(std::string("lower_lip_top_") + p.suffix, lower, "lips", no_line);
 
-      // the vermilion borders: the most forward vertex between the lip line and the deepest dip of
-      // the profile beyond it, the superior labial sulcus above (below the nose base) and the
-      // labiomental fold below, so that neither the columella nor a protruding chin is taken
-      auto vermilion_border = [&](const std::vector<std::size_t>& front) {
-        const std::size_t fold = internal::deepest_dip(c, front);
+      // the vermilion borders. Below the lip line: the most forward vertex before the labiomental fold,
+      // so that a protruding chin is not taken. Above it: the vertex farthest in front of the chord
+      // from the lip's edge (the rim of an open mouth, the first bin above the groove of a closed one)
+      // to the profile's end at the nose base. The upper lips of the sample heads are nearly upright:
+      // their most forward vertex was any of several along them, and their superior labial sulcus is
+      // as shallow as the sampling's noise, so stopping at the deepest dip took a dip in the groove's
+      // wall on the mannequin's Loop copy.
+      auto first_filled = [&](const std::vector<std::size_t>& front) {
+        for(std::size_t f : front)
+          if(f != none) return f;
+        return none;
+      };
+      auto last_filled = [&](const std::vector<std::size_t>& front) {
+        for(std::size_t k = front.size(); k-- > 0;)
+          if(front[k] != none) return front[k];
+        return none;
+      };
+      auto upper_vermilion = [&](const std::vector<std::size_t>& front) {
+        const std::size_t edge = open_mouth ? upper : first_filled(front), end = last_filled(front);
+        if(edge == none || end == none) return none;
+        const Eigen::Vector3d &a = c[edge], &e = c[end];
+        std::size_t best = none;
+        double best_gap = -std::numeric_limits<double>::infinity();
+        for(std::size_t f : front) {
+          if(f == none) continue;
+          const double s = e.z() != a.z() ? (c[f].z() - a.z()) / (e.z() - a.z()) : 0;
+          if(const double gap = c[f].y() - (a.y() + s * (e.y() - a.y())); gap > best_gap) best_gap = gap, best = f;
+        }
+        return best;
+      };
+      auto lower_vermilion = [&](const std::vector<std::size_t>& front) {
+        const std::size_t fold = internal::deepest_dip_beyond_lip(c, front, !open_mouth);
         std::size_t best = none;
         for(std::size_t k = 0; k < fold; ++k)
           if(front[k] != none && (best == none || c[front[k]].y() > c[best].y())) best = front[k];
         return best;
       };
       const double upper_end = upper == none ? 0 : std::max(std::min(c[upper].z() + options.lip_search_height * width, nose_base), c[upper].z() + bin);
-      const std::size_t top = upper == none ? none : vermilion_border(front_profile(c[upper].z(), upper_end));
-      const std::size_t bottom = lower == none ? none : vermilion_border(front_profile(c[lower].z(), c[lower].z() - options.lip_search_height * width));
+      const std::size_t top = upper == none ? none : upper_vermilion(front_profile(c[upper].z(), upper_end));
+      const std::size_t bottom = lower == none ? none : lower_vermilion(front_profile(c[lower].z(), c[lower].z() - options.lip_search_height * width));
       add(std::string("upper_lip_top_") + p.suffix, top, "lips", upper == none ? no_line : "no vertex above the lip line");
       add(std::string("lower_lip_bottom_") + p.suffix, bottom, "lips", lower == none ? no_line : "no vertex below the lip line");
     }
