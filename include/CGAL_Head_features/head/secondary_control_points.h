@@ -539,10 +539,10 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       // the vermilion borders. Below the lip line: the most forward vertex before the labiomental fold,
       // so that a protruding chin is not taken. Above it: the vertex farthest in front of the chord
       // from the lip's edge (the rim of an open mouth, the first bin above the groove of a closed one)
-      // to the profile's end at the nose base. The upper lips of the sample heads are nearly upright:
-      // their most forward vertex was any of several along them, and their superior labial sulcus is
-      // as shallow as the sampling's noise, so stopping at the deepest dip took a dip in the groove's
-      // wall on the mannequin's Loop copy.
+      // to the profile's end at the nose base. The upper lips of the sample heads are nearly upright,
+      // so their most forward vertex was any of several along them; and stopping at the deepest dip
+      // (the superior labial sulcus) took sampling noise where the profile ends at the sulcus, which is
+      // the mannequin's nose base: a dip of 0.03 mouth widths on its Loop copy.
       auto first_filled = [&](const std::vector<std::size_t>& front) {
         for(std::size_t f : front)
           if(f != none) return f;
