@@ -137,7 +137,9 @@ Landmark_set find_head_landmarks(const Mesh& mesh, const Head_frame& frame, cons
   }
   timings.emplace_back("control_points", seconds_since(start));
   start = Clock::now();
-  find_secondary_control_points(mesh, frame, profile, area_of_vertex, evaluation, landmarks);
+  Secondary_control_point_options secondary;
+  secondary.ear_shape = options.ear_shape;
+  find_secondary_control_points(mesh, frame, profile, area_of_vertex, evaluation, landmarks, secondary);
   timings.emplace_back("secondary_control_points", seconds_since(start));
   return landmarks;
 }

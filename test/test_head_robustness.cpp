@@ -283,14 +283,17 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   // the ear tops at the apex of the helix's arc: 11.6 / 8.5 % (12.5 / 9.8 as the highest vertex)
   for(const char* name : {"right_ear_top", "left_ear_top"}) EXPECT_LT(spread_of(spread, name), 0.165) << name;
   // the ear area merged with the hair: only its part in the auricle's box counts (left upper back
-  // 6.5 %, 23 % before the box; the right one stays 33 %, the box reaching into the hair behind)
+  // 3.7 %, 23 % before the box); where the top or bottom came from the ear's shape, the part standing
+  // out of the skull is the area (right upper back 3.1 %, 22.5 in the box, whose back reaches into
+  // the hair behind the small ear)
   EXPECT_LT(spread_of(spread, "left_ear_upper_back"), 0.09);
+  EXPECT_LT(spread_of(spread, "right_ear_upper_back"), 0.05);
   // the upper vermilion border (chord rule, as above): 6.6 / 3.4 / 2.6 % (11.7 / 12.0 / 5.0 before)
   for(const char* name : {"upper_lip_top_mid", "upper_lip_top_left"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   EXPECT_LT(spread_of(spread, "upper_lip_top_right"), 0.095);
-  // all 53: measured 5.9 % on average (7.8 before the stomion, the auricle's box and the ear tops'
-  // apex; 6.0 before the upper vermilion's chord), 28 within 5 %
-  EXPECT_LT(mean_spread(spread), 0.085);
+  // all 53: measured 5.45 % on average (7.8 before the stomion, the auricle's box and the ear tops'
+  // apex; 6.0 before the upper vermilion's chord and the shape part as the ear area), 29 within 5 %
+  EXPECT_LT(mean_spread(spread), 0.077);
   // against the ground truth every resolution meets the median bar (measured 0.0, 1.9, 4.2 %)
   if(hf_test::ground_truth_present("WaltHead")) {
     for(double median : medians_against_truth("WaltHead", runs)) EXPECT_LE(median, 0.05);

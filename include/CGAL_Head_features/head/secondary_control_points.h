@@ -66,6 +66,9 @@ struct Secondary_control_point_options {
   /// nostril's lateral end is beyond the columella and the nostril's inner half; the annotated
   /// points of the three sample heads lie at 0.50-0.89 of the inner corners' half distance.
   double nostril_min_lateral = 0.3;
+  /// the ear-shape rule's options (`find_ear_points()`), as the primary points used them
+  /// (`Control_point_options::ear_shape`).
+  Ear_point_options ear_shape;
 };
 
 namespace internal {
@@ -387,7 +390,9 @@ inline std::vector<std::string> secondary_control_point_names()
 /// - Ears (seed's v3, v4, v5): within the auricle's box (between the ear top and bottom heights,
 ///   from 0.25 ear heights in front of them to 0.6 behind, lateral of the nearer one to the
 ///   midline), the ear-area feature vertex farthest back within the top / bottom quarter of the
-///   ear height, and the ear-area vertex nearest the middle of the ear top and bottom.
+///   ear height, and the ear-area vertex nearest the middle of the ear top and bottom. When the top
+///   or bottom is no vertex of the ear area (it came from the ear's shape), the ear's part standing
+///   out of the skull (`find_ear_points()` with `ear_shape`) is the area.
 ///
 /// \param areas `Head_area` per vertex index
 /// \param evaluation the important-area evaluation per vertex index (|H| by default), NaN where unknown
@@ -692,14 +697,23 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     if(top != none && bottom != none) {
       // the auricle's box: between its top and bottom, about half as wide as tall and reaching back
       // from the lobe (Farkas 1994: ~33 mm by ~62 mm), outside the lower of the two points. An ear
-      // area that merged with the hair reaches beyond it; an ear found by its shape
-      // (`find_ear_points()`) has no area, and the head side's vertices in the box stand in.
+      // area that merged with the hair reaches beyond it; without an area or shape part the head
+      // side's vertices in the box stand in.
       const double sign = ear == right_ear ? 1 : -1, height = c[top].z() - c[bottom].z();
       const double inner = std::min(sign * c[top].x(), sign * c[bottom].x());
       const double front = std::max(c[top].y(), c[bottom].y()) + 0.25 * height, back = std::min(c[top].y(), c[bottom].y()) - 0.6 * height;
       auto in_box = [&](std::size_t i) {
         return c[i].z() >= c[bottom].z() && c[i].z() <= c[top].z() && sign * c[i].x() >= inner && c[i].y() <= front && c[i].y() >= back;
       };
+      // a top or bottom outside the ear area came from the ear's shape (`find_control_points()` takes
+      // it when the area merged with the hair or missed the ear): the part standing out of the skull
+      // is then the ear's area here too, rather than the hair the area reaches into
+      std::vector<char> in_area(n, 0);
+      for(std::size_t i : members) in_area[i] = 1;
+      if(!in_area[top] || !in_area[bottom]) {
+        const Ear_points shape = internal::ear_points_from_canonical(c, profile, sign, m.mean_edge, options.ear_shape);
+        if(shape.found()) members = shape.part;
+      }
       if(members.size() < options.min_area_vertices) {
         members.clear();
         for(std::size_t i = 0; i < n; ++i)
