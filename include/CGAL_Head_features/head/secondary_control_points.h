@@ -548,19 +548,12 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       // so their most forward vertex was any of several along them; and stopping at the deepest dip
       // (the superior labial sulcus) took sampling noise where the profile ends at the sulcus, which is
       // the mannequin's nose base: a dip of 0.03 mouth widths on its Loop copy.
-      auto first_filled = [&](const std::vector<std::size_t>& front) {
-        for(std::size_t f : front)
-          if(f != none) return f;
-        return none;
-      };
-      auto last_filled = [&](const std::vector<std::size_t>& front) {
-        for(std::size_t k = front.size(); k-- > 0;)
-          if(front[k] != none) return front[k];
-        return none;
-      };
       auto upper_vermilion = [&](const std::vector<std::size_t>& front) {
-        const std::size_t edge = open_mouth ? upper : first_filled(front), end = last_filled(front);
-        if(edge == none || end == none) return none;
+        const auto filled = [](std::size_t f) { return f != none; };
+        const auto first = std::find_if(front.begin(), front.end(), filled);
+        const auto last = std::find_if(front.rbegin(), front.rend(), filled);
+        if(first == front.end()) return none;
+        const std::size_t edge = open_mouth ? upper : *first, end = *last;
         const Eigen::Vector3d &a = c[edge], &e = c[end];
         std::size_t best = none;
         double best_gap = -std::numeric_limits<double>::infinity();
@@ -708,9 +701,8 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       // a top or bottom outside the ear area came from the ear's shape (`find_control_points()` takes
       // it when the area merged with the hair or missed the ear): the part standing out of the skull
       // is then the ear's area here too, rather than the hair the area reaches into
-      std::vector<char> in_area(n, 0);
-      for(std::size_t i : members) in_area[i] = 1;
-      if(!in_area[top] || !in_area[bottom]) {
+      auto in_area = [&](std::size_t v) { return std::find(members.begin(), members.end(), v) != members.end(); };
+      if(!in_area(top) || !in_area(bottom)) {
         const Ear_points shape = internal::ear_points_from_canonical(c, profile, sign, m.mean_edge, options.ear_shape);
         if(shape.found()) members = shape.part;
       }
