@@ -48,6 +48,9 @@ struct Control_point_options {
   /// the lip line: the mouth is about as wide as the nose is long (Farkas 1994: ch-ch ~50 mm, n-sn
   /// ~50 mm; the sample heads 1.0-1.45 L).
   double lip_crease_min_width = 0.5;
+  /// a mouth opening's rim can stop short of the commissures where the lips touch: its corners follow
+  /// the lip crease on beyond the rim's lateral ends by at most this many nose lengths (0: the rim's ends).
+  double mouth_corner_reach = 0.25;
   /// without a mouth opening or lip crease, the lip line ends where its valley in the front depth map is
   /// shallower than this share of its depth on the midline.
   double lip_line_end_depth = 0.1;
@@ -93,11 +96,10 @@ std::vector<std::vector<std::size_t>> boundary_loops(const TriangleMesh& tm)
 
 namespace internal {
 
-// the lip crease: see `find_control_points()`; empty when the profile lacks the nose base
-template <class TriangleMesh>
-std::vector<std::size_t> lip_crease(const TriangleMesh& tm, const std::vector<Eigen::Vector3d>& canonical,
-                                    const Face_profile& profile, const std::vector<double>& mean_curvature, double scale,
-                                    double min_width)
+// the window of the lip crease (see `find_control_points()`) and its mean |H|: empty when the
+// profile lacks the nose base or the window holds no vertex with an H
+inline std::pair<std::vector<char>, double> lip_window(const std::vector<Eigen::Vector3d>& canonical, const Face_profile& profile,
+                                                       const std::vector<double>& mean_curvature, double scale)
 {
   if(profile.nose_base == Face_profile::no_vertex || !(profile.nose_length > 0)) return {};
   const double L = profile.nose_length;
@@ -119,7 +121,19 @@ std::vector<std::size_t> lip_crease(const TriangleMesh& tm, const std::vector<Ei
     ++count;
   }
   if(!count) return {};
-  const double threshold = sum / double(count);
+  return {std::move(in_window), sum / double(count)};
+}
+
+// the lip crease: see `find_control_points()`; empty when the profile lacks the nose base
+template <class TriangleMesh>
+std::vector<std::size_t> lip_crease(const TriangleMesh& tm, const std::vector<Eigen::Vector3d>& canonical,
+                                    const Face_profile& profile, const std::vector<double>& mean_curvature, double scale,
+                                    double min_width)
+{
+  const auto [in_window, threshold] = lip_window(canonical, profile, mean_curvature, scale);
+  if(in_window.empty()) return {};
+  const double L = profile.nose_length;
+  const std::size_t n = canonical.size();
   std::vector<char> is_crease(n, 0);
   for(std::size_t i = 0; i < n; ++i) is_crease[i] = in_window[i] && mean_curvature[i] <= -threshold;
   // components of the crease vertices over mesh edges
@@ -155,6 +169,49 @@ std::vector<std::size_t> lip_crease(const TriangleMesh& tm, const std::vector<Ei
     if(on_midline && both_sides && hi - lo > best_span) best_span = hi - lo, best = std::move(component);
   }
   return best;
+}
+
+// the mouth corners of an opening whose rim stops short of the commissures, where the lips touch (a
+// remesh collapses the tip of a slit an edge or two wide): from each lateral end of the rim, the
+// concave vertices of the lip window (H <= -its mean |H|) reachable over mesh edges within 0.1 L of
+// the end's height and `reach` L beyond it laterally; the most lateral one that rises or falls at
+// most half as much as it lies beyond the end, or the end itself
+template <class TriangleMesh>
+std::array<std::size_t, 2> commissures_beyond_rim(const TriangleMesh& tm, const std::vector<Eigen::Vector3d>& canonical,
+                                                  const Face_profile& profile, const std::vector<double>& mean_curvature,
+                                                  double scale, std::array<std::size_t, 2> ends, double reach)
+{
+  const auto [in_window, threshold] = lip_window(canonical, profile, mean_curvature, scale);
+  if(in_window.empty() || !(reach > 0)) return ends;
+  const double L = profile.nose_length;
+  const std::size_t n = canonical.size();
+  std::vector<char> walkable(n, 0);
+  for(std::size_t i = 0; i < n; ++i) walkable[i] = in_window[i] && mean_curvature[i] <= -threshold;
+  for(std::size_t end : ends) walkable[end] = 1;
+  const auto index = get(CGAL::vertex_index, tm);
+  std::vector<std::vector<std::size_t>> neighbours(n);
+  for(auto e : edges(tm)) {
+    const std::size_t a = get(index, source(e, tm)), b = get(index, target(e, tm));
+    if(walkable[a] && walkable[b]) neighbours[a].push_back(b), neighbours[b].push_back(a);
+  }
+  for(std::size_t side = 0; side < 2; ++side) {
+    const double sign = side == 0 ? 1 : -1;  // +x is the subject's right
+    const Eigen::Vector3d& start = canonical[ends[side]];
+    std::vector<std::size_t> reached{ends[side]};
+    std::vector<char> seen(n, 0);
+    seen[ends[side]] = 1;
+    for(std::size_t k = 0; k < reached.size(); ++k)
+      for(std::size_t w : neighbours[reached[k]]) {
+        const double beyond = sign * (canonical[w].x() - start.x());
+        if(seen[w] || std::abs(canonical[w].z() - start.z()) > 0.1 * L || beyond > reach * L) continue;
+        seen[w] = 1;
+        reached.push_back(w);
+        // the lip line runs on about level; a crease falling away from it is the cheek's (the smooth,
+        // coarse sfm_reference has one at its commissures, 50 degrees down)
+        if(beyond > sign * (canonical[ends[side]].x() - start.x()) && std::abs(canonical[w].z() - start.z()) <= 0.5 * beyond) ends[side] = w;
+      }
+  }
+  return ends;
 }
 
 // the lateral ends of the lip line: see `find_control_points()`; {no_vertex, no_vertex} when the
@@ -290,7 +347,9 @@ inline std::vector<Face_opening> classify_face_openings(const std::vector<std::v
 /// part of the head side standing out of the skull (`find_ear_points()`): then that part's highest
 /// and lowest vertex. Eye and
 /// mouth openings (`classify_face_openings()`) take precedence: their lateral ends are the
-/// corners. Without a mouth opening and with `signed_mean_curvature` given, the mouth corners
+/// corners; a mouth opening's end moves on along the concave lip crease (as below) by up to
+/// `mouth_corner_reach` L, within 0.1 L of its height and at most half as high or low as it lies
+/// beyond, where the rim stops short of the commissure. Without a mouth opening and with `signed_mean_curvature` given, the mouth corners
 /// are the lateral ends of the lip crease: the concave vertices (H < 0, |H| at least the window's
 /// mean |H|) in the window between the nose base and half way down to the chin, within one nose
 /// length of the midline, forming the component that crosses the midline and spans widest.
@@ -398,8 +457,13 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
                                                                                   options.lip_crease_min_width)
                                                               : std::vector<std::size_t>{};
   if(const Face_opening* o = opening_of(lips)) {
-    add("right_mouth_corner", extreme(o->vertices, [](const Eigen::Vector3d& c) { return c.x(); }), "lips");
-    add("left_mouth_corner", extreme(o->vertices, [](const Eigen::Vector3d& c) { return -c.x(); }), "lips");
+    std::array<std::size_t, 2> corners{extreme(o->vertices, [](const Eigen::Vector3d& c) { return c.x(); }),
+                                       extreme(o->vertices, [](const Eigen::Vector3d& c) { return -c.x(); })};
+    if(!signed_mean_curvature.empty())
+      corners = internal::commissures_beyond_rim(tm, canonical, profile, signed_mean_curvature, frame.scale, corners,
+                                                 options.mouth_corner_reach);
+    add("right_mouth_corner", corners[0], "lips");
+    add("left_mouth_corner", corners[1], "lips");
   } else if(!crease.empty()) {
     add("right_mouth_corner", extreme(crease, [](const Eigen::Vector3d& c) { return c.x(); }), "lips");
     add("left_mouth_corner", extreme(crease, [](const Eigen::Vector3d& c) { return -c.x(); }), "lips");

@@ -267,7 +267,9 @@ inline Margins find_margins(const Secondary_mesh& m, std::size_t a, std::size_t 
         backward_arc.push_back(loop[k]);
         if(k == ib) break;
       }
-      margins.line = make_corner_line(m.canonical[loop[ia]], m.canonical[loop[ib]]);
+      // the fractions run between the corners themselves: a mouth corner can lie beyond the rim's end
+      // (`find_control_points()`), and is the rim vertex nearest it otherwise
+      margins.line = make_corner_line(ca, cb);
       margins.source = "hole boundary";
       const bool forward_is_upper = mean_height(m, margins.line, forward_arc) >= mean_height(m, margins.line, backward_arc);
       margins.upper = forward_is_upper ? forward_arc : backward_arc;
