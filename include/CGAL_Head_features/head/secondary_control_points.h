@@ -66,6 +66,10 @@ struct Secondary_control_point_options {
   /// nostril's lateral end is beyond the columella and the nostril's inner half; the annotated
   /// points of the three sample heads lie at 0.50-0.89 of the inner corners' half distance.
   double nostril_min_lateral = 0.3;
+  /// a nostril point lies at most this many nose lengths L behind the subnasale: the alar base joins the
+  /// upper lip about at the subnasale's depth (the annotated points of the three sample heads lie 0.03 L
+  /// in front of it to 0.12 L behind it), and a feature vertex farther back is on the cheek.
+  double nostril_max_depth_behind_base = 0.15;
   /// the ear-shape rule's options (`find_ear_points()`), as the primary points used them
   /// (`Control_point_options::ear_shape`).
   Ear_point_options ear_shape;
@@ -409,7 +413,7 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
   if(areas.size() != n || evaluation.size() != n)
     throw Invalid_input("find_secondary_control_points: one area and one evaluation per vertex expected");
   if(!(options.margin_search_width > 0) || !(options.max_opening_perimeter > 0) || !(options.feature_floor > 0) ||
-     !(options.lip_search_height > 0) || !(options.stomion_search_height > 0) || !(options.nostril_min_lateral >= 0) || !(options.ear_rim_fraction > 0 && options.ear_rim_fraction <= 1))
+     !(options.lip_search_height > 0) || !(options.stomion_search_height > 0) || !(options.nostril_min_lateral >= 0) || !(options.nostril_max_depth_behind_base > 0) || !(options.ear_rim_fraction > 0 && options.ear_rim_fraction <= 1))
     throw Invalid_input("find_secondary_control_points: the options must be positive (ear_rim_fraction at most 1)");
   const internal::Secondary_mesh m = internal::make_secondary_mesh(tm, Geometry::vertex_point_map(tm, np), frame);
   const auto& c = m.canonical;
@@ -659,7 +663,8 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       double best_score = -std::numeric_limits<double>::infinity();
       for(std::size_t i : features) {
         const double dx = sign * (c[i].x() - profile.tip.x()), dz = c[i].z() - profile.tip.z();
-        if(dx < options.nostril_min_lateral * max_lateral || c[i].z() > profile.tip.z() || c[i].z() < profile.base.z() - 0.5 * length)
+        if(dx < options.nostril_min_lateral * max_lateral || c[i].z() > profile.tip.z() || c[i].z() < profile.base.z() - 0.5 * length ||
+           c[i].y() < profile.base.y() - options.nostril_max_depth_behind_base * profile.nose_length)
           continue;
         if(const double score = dx - dz; score > best_score) best_score = score, best = i;
       }
