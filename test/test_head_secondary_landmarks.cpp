@@ -1,5 +1,6 @@
 // Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
 #include <CGAL_Head_features/head/secondary_control_points.h>
+#include <CGAL_Head_features/study/analytic_surfaces.h>
 
 #include "head_pipeline.h"
 #include "support/landmark_truth.h"
@@ -268,8 +269,10 @@ TEST(SecondaryControlPoints, MannequinDevil)
   // measured 5.0 and 1.55 % IOD; the ground truth's own uncertainty is 0.5-0.7 units (4-5 % IOD)
   EXPECT_LT(nme_of(run.score, "upper_lip_top_mid"), 0.08);
   EXPECT_LT(nme_of(run.score, "lower_lip_bottom_mid"), 0.05);
-  // measured 0 (the bridge coincides with the root on this mesh) and 2.4-2.6 % IOD
-  EXPECT_LT(nme_of(run.score, "nose_bridge"), 0.03);
+  // measured 3.1 % IOD: the annotated bridge is the root's vertex on this mesh, and the bridge is the
+  // surface point at the upper lids' level now (0 as the frontmost vertex near that level, the
+  // root's); the ground truth's own uncertainty is 4-5 % IOD (below). Nostrils 2.4-2.6 % IOD
+  EXPECT_LT(nme_of(run.score, "nose_bridge"), 0.045);
   for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(nme_of(run.score, name), 0.05) << name;
   // every secondary point is found on this complete head
   for(const std::string& name : HF::secondary_control_point_names()) EXPECT_NE(run.predicted.find(name), nullptr) << name;
@@ -314,10 +317,44 @@ TEST(SecondaryControlPoints, SfmReference)
       EXPECT_EQ(run.predicted.find(name) != nullptr, corners) << name;
     }
   }
-  // measured 0.00 and 4.1 % IOD on the lips and 11.9 % IOD on the nostrils: the mesh's edges are
-  // ~5 % IOD long, so a one-vertex miss costs that much
+  // measured 0.00 and 4.1 % IOD on the lips and 7.3 % IOD on the nostrils (11.9 before a feature
+  // vertex more than 0.15 L behind the subnasale was taken for the cheek): the mesh's edges are
+  // ~8 % IOD long, so a one-vertex miss costs that much
   EXPECT_LT(nme_of(run.score, "upper_lip_top_mid"), 0.03);
   EXPECT_LT(nme_of(run.score, "lower_lip_bottom_mid"), 0.07);
-  for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(nme_of(run.score, name), 0.15) << name;
+  for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(nme_of(run.score, name), 0.10) << name;
   for(const char* name : {"right_ear_upper_back", "left_ear_middle"}) EXPECT_EQ(run.predicted.find(name), nullptr) << name;
+}
+
+// The nose ridge's points are where the plane at a height cuts the triangles, within a band around
+// the midline: on an inscribed sphere the frontmost cut point lies at that height exactly, inside the
+// band, and at most a triangle's sagitta inside the sphere (circumradius^2 / 2R <= h^2 / 6R for
+// edges up to h); its vertex is a corner of the cut triangle. Above the sphere nothing is cut.
+TEST(SecondaryControlPoints, FrontmostPointAtHeightLiesOnTheSphereAtThatHeight)
+{
+  Mesh sphere;
+  const double radius = 2;
+  HF::study::make_icosphere(radius, 3, sphere);
+  const HF::internal::Secondary_mesh m = HF::internal::make_secondary_mesh(sphere, sphere.points(), HF::Head_frame{});
+  double longest = 0;
+  for(auto e : sphere.edges()) {
+    const auto h = sphere.halfedge(e);
+    longest = std::max(longest, (HF::internal::to_eigen(sphere.point(sphere.source(h))) - HF::internal::to_eigen(sphere.point(sphere.target(h)))).norm());
+  }
+  const double sagitta = longest * longest / (6 * radius), band = 0.1;
+  for(const double z : {-1.7, -0.9, 0.0, 0.35, 1.2, 1.9}) {
+    const HF::internal::Surface_hit hit = HF::internal::frontmost_point_at_height(m, 0.0, band, z);
+    ASSERT_NE(hit.vertex, HF::Face_profile::no_vertex) << z;
+    EXPECT_NEAR(hit.point.z(), z, 1e-12);
+    EXPECT_LE(std::abs(hit.point.x()), band + 1e-12);
+    EXPECT_GT(hit.point.y(), 0) << "the frontmost cut is on the +y side";
+    EXPECT_LE(hit.point.norm(), radius + 1e-12);
+    EXPECT_GE(hit.point.norm(), radius - sagitta) << z;
+    // frontmost within the band: the cut polygon lies within the sagitta inside the sphere, so at
+    // |x| <= band it reaches at least the circle of radius R - sagitta there
+    EXPECT_GE(hit.point.y(), std::sqrt((radius - sagitta) * (radius - sagitta) - z * z - band * band) - 1e-12) << z;
+    EXPECT_LE((m.canonical[hit.vertex] - hit.point).norm(), longest) << z;
+  }
+  EXPECT_EQ(HF::internal::frontmost_point_at_height(m, 0.0, band, radius + 0.1).vertex, HF::Face_profile::no_vertex);
+  EXPECT_EQ(HF::internal::frontmost_point_at_height(m, 5.0, band, 0.0).vertex, HF::Face_profile::no_vertex) << "the band misses the sphere";
 }

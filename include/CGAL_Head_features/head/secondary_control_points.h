@@ -102,6 +102,7 @@ struct Secondary_mesh {
   std::vector<Eigen::Vector3d> input, canonical;
   std::vector<std::vector<std::size_t>> neighbours;
   std::vector<std::vector<std::size_t>> border_loops;  ///< vertex cycles, in halfedge order
+  std::vector<std::array<std::size_t, 3>> triangles;
   double mean_edge = 0;
 };
 
@@ -140,7 +141,55 @@ Secondary_mesh make_secondary_mesh(const TriangleMesh& tm, VertexPointMap vpm, c
     }
     m.border_loops.push_back(std::move(loop));
   }
+  for(auto f : faces(tm)) {
+    std::array<std::size_t, 3> corners{};
+    std::size_t k = 0;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
+      if(k < 3) corners[k++] = get(index, v);
+    if(k == 3) m.triangles.push_back(corners);
+  }
   return m;
+}
+
+/// the frontmost (largest canonical y) surface point at height z within `band` of x = `x`: where the
+/// plane z = const cuts the triangles, clipped to the band; the point and the nearest corner of its
+/// triangle, or {no_vertex} when no triangle reaches there
+struct Surface_hit {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  std::size_t vertex = Face_profile::no_vertex;
+};
+
+inline Surface_hit frontmost_point_at_height(const Secondary_mesh& m, double x, double band, double z)
+{
+  Surface_hit hit;
+  auto offer = [&](const Eigen::Vector3d& p, const std::array<std::size_t, 3>& t) {
+    if(std::abs(p.x() - x) > band || (hit.vertex != Face_profile::no_vertex && p.y() <= hit.point.y())) return;
+    hit.point = p;
+    hit.vertex = t[0];
+    for(std::size_t corner : t)
+      if((m.canonical[corner] - p).squaredNorm() < (m.canonical[hit.vertex] - p).squaredNorm()) hit.vertex = corner;
+  };
+  for(const auto& t : m.triangles) {
+    // the cut is a segment between two edge crossings; y is linear along it, so its frontmost point
+    // within the band is an end of the clipped segment
+    std::array<Eigen::Vector3d, 2> ends;
+    std::size_t found = 0;
+    for(std::size_t k = 0; k < 3 && found < 2; ++k) {
+      const Eigen::Vector3d &a = m.canonical[t[k]], &b = m.canonical[t[(k + 1) % 3]];
+      if((a.z() < z) == (b.z() < z)) continue;
+      ends[found++] = a + (z - a.z()) / (b.z() - a.z()) * (b - a);
+    }
+    if(found < 2) continue;
+    const Eigen::Vector3d d = ends[1] - ends[0];
+    for(const double bound : {x - band, x + band})
+      if(std::abs(d.x()) > 0) {
+        const double s = (bound - ends[0].x()) / d.x();
+        if(s > 0 && s < 1) offer(ends[0] + s * d, t);
+      }
+    offer(ends[0], t);
+    offer(ends[1], t);
+  }
+  return hit;
 }
 
 /// the corner-to-corner line of a margin: points are parameterised by their distance along it.
@@ -588,36 +637,42 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
   // nose
   {
     const std::size_t tip = profile.nose_tip;
+    // the frontmost surface point of the midline band at height z on the nose's ridge, which faces
+    // forward: a point between vertices, so that it does not move by up to half an edge with the
+    // sampling (`vertex` is the nearest mesh vertex)
     const double band = std::max(0.02 * frame.scale, m.mean_edge);
-    // the most forward vertex of the midline band at height z
-    auto midline_front = [&](double z) {
-      std::size_t best = none;
-      const double half = std::max(0.5 * m.mean_edge, 0.005 * frame.scale);
-      for(std::size_t i = 0; i < n; ++i)
-        if(std::abs(c[i].x() - profile.tip.x()) <= band && std::abs(c[i].z() - z) <= half && (best == none || c[i].y() > c[best].y()))
-          best = i;
-      return best;
+    auto add_midline_point = [&](const std::string& name, double z, const std::string& why_not) {
+      const internal::Surface_hit hit = internal::frontmost_point_at_height(m, profile.tip.x(), band, z);
+      if(hit.vertex == none) landmarks.missing.push_back({name, why_not});
+      else landmarks.landmarks.push_back({name, frame.from_canonical(hit.point), std::int64_t(hit.vertex), "nose"});
     };
     const std::string no_tip = "no nose tip in the face profile";
     const std::string no_root = profile.problems.empty() ? std::string("no nose root") : profile.problems.front();
     if(tip == none || profile.nose_root == none) {
       landmarks.missing.push_back({"nose_middle", tip == none ? no_tip : no_root});
     } else {
-      add("nose_middle", midline_front(0.5 * (profile.tip.z() + profile.root.z())), "nose", "no midline vertex half way between the nose tip and root");
+      add_midline_point("nose_middle", 0.5 * (profile.tip.z() + profile.root.z()), "the midline meets no face half way between the nose tip and root");
     }
     if(tip == none || upper_lid_heights.empty()) {
       landmarks.missing.push_back({"nose_bridge", tip == none ? no_tip : "no upper lid point was found (the level of the nose bridge)"});
     } else {
       double level = 0;
       for(double z : upper_lid_heights) level += z;
-      add("nose_bridge", midline_front(level / double(upper_lid_heights.size())), "nose", "no midline vertex at the level of the upper lids");
+      add_midline_point("nose_bridge", level / double(upper_lid_heights.size()), "the midline meets no face at the level of the upper lids");
     }
     const std::string no_base = tip == none ? no_tip : "no nose base in the face profile (" + (profile.problems.empty() ? std::string("unknown") : profile.problems.front()) + ")";
     if(tip == none || profile.nose_base == none) {
       landmarks.missing.push_back({"columella", no_base});
       landmarks.missing.push_back({"subnasale", no_base});
     } else {
-      add("columella", midline_front(0.5 * (profile.tip.z() + profile.base.z())), "nose", "no midline vertex half way between the nose tip and base");
+      // the nose's underside can run almost level there, where a cut at one height is ill-conditioned
+      // (WaltHead's goes 4 mm back over 0.3 mm of height): the frontmost vertex within half an edge of it
+      std::size_t columella = none;
+      const double z = 0.5 * (profile.tip.z() + profile.base.z()), half = std::max(0.5 * m.mean_edge, 0.005 * frame.scale);
+      for(std::size_t i = 0; i < n; ++i)
+        if(std::abs(c[i].x() - profile.tip.x()) <= band && std::abs(c[i].z() - z) <= half && (columella == none || c[i].y() > c[columella].y()))
+          columella = i;
+      add("columella", columella, "nose", "no midline vertex half way between the nose tip and base");
       add("subnasale", profile.nose_base, "nose", "");
     }
     const std::vector<std::size_t> nose_members = members_of(nose);
