@@ -96,7 +96,11 @@ inline std::vector<std::vector<std::size_t>> single_linkage_clusters(const std::
 /// k2 <= -f x mean |H| (Meyer et al. 2003 at each window vertex) are chained into creases by
 /// gaps of at most `link_distance` L; a crease is plausible when its lateral span is within
 /// [min_length, max_length] L and its end-to-end line is no steeper than `max_slope`. The factor
-/// f falls from `strongest_crease_factor` to `crease_factor`; the first f with a plausible crease wins.
+/// f falls from `strongest_crease_factor` to `crease_factor`; the first f with a plausible crease wins,
+/// unless a weaker f's widest plausible crease lies higher, its ends' mean height more than
+/// `band_half_width` L above the taken one's: then that one is taken (the fold below the lower lid
+/// is concave too; on mannequin-devil's 2.25x coarser isotropic copy it is the more concave one,
+/// and the right outer corner was 15.3 % IOD off the ground truth, 6.0 with this rule).
 /// The corners are the crease vertices closest to (inner) and farthest from (outer) the midline
 /// among those within `band_half_width` L of the crease's concavity-weighted median height.
 ///
@@ -173,7 +177,9 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
   std::string rejected;
   // the factors are counted, not accumulated, so that the weakest one is reached exactly
   const std::size_t steps = std::size_t(std::floor((options.strongest_crease_factor - options.crease_factor) / options.crease_factor_step + 1e-9));
-  for(std::size_t step = 0; step <= steps && !fissure.found(); ++step) {
+  double fissure_height = 0;
+  for(std::size_t step = 0; step <= steps; ++step) {
+    Eye_fissure widest;
     const double factor = step == steps ? options.crease_factor : options.strongest_crease_factor - double(step) * options.crease_factor_step;
     const double threshold = -factor * scale_of_h;
     std::vector<std::size_t> crease_vertices;
@@ -200,11 +206,16 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
       }
       if(span > best_span) {
         best_span = span;
-        fissure.inner = inner;
-        fissure.outer = outer;
-        fissure.crease = std::move(cluster);
+        widest.inner = inner;
+        widest.outer = outer;
+        widest.crease = std::move(cluster);
       }
     }
+    if(!widest.found()) continue;
+    // the fold between the lower lid and the cheek is concave too, and on a coarse mesh it can be the
+    // more concave one: a weaker crease lying above the band of the one taken is the fissure
+    const double height = 0.5 * (canonical[widest.inner].z() + canonical[widest.outer].z());
+    if(!fissure.found() || height > fissure_height + options.band_half_width * L) fissure = std::move(widest), fissure_height = height;
   }
   if(!fissure.found()) fissure.problem = rejected;
   return fissure;
