@@ -240,6 +240,7 @@ TEST(EarPoints, FaceOnlyScanKeepsEarsMissing)
     ASSERT_NE(it, head.result.landmarks.missing.end()) << name;
     EXPECT_NE(it->reason.find("skull envelope"), std::string::npos) << it->reason;
   }
-  // the nostrils are not improved by this change (measured 11.9 % IOD before and after): no worse
-  for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(nme_of(head.score, name), 0.125) << name;
+  // the ear rule leaves the nostrils alone (measured 7.3 % IOD; 11.9 before a feature vertex far
+  // behind the subnasale was taken for the cheek)
+  for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(nme_of(head.score, name), 0.10) << name;
 }

@@ -260,7 +260,7 @@ TEST(HeadPipeline, FaceOnlyScanReportsEarsMissing)
   // taken for a feature); the ground-truth corners are its ends (measured 0.00 % IOD)
   for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(nme_of(s, name), 0.05) << name;
   // the bars over the 20 ground-truth landmarks: every eye corner <= 10 % IOD (measured 0.0 inner,
-  // 7.5 outer) and the median <= 5 % (measured 3.9; the nostrils, 11.9, are the worst)
+  // 7.5 outer) and the median <= 5 % (measured 3.9; the outer eye corners, 7.5, and the nostrils, 7.3, are the worst)
   for(const char* name : {"right_eye_outer", "right_eye_inner", "left_eye_inner", "left_eye_outer"})
     EXPECT_LT(nme_of(s, name), 0.10) << name;
   EXPECT_LE(s.median_nme_all, 0.05);

@@ -195,8 +195,9 @@ Mesh rotated_scaled_translated(Mesh mesh)
 // above their average (14 % of the input's vertices are 2.4 % of its surface, on the isotropic copy
 // 22 % and 22 %). Measured (mannequin-devil, IOD 13.39): nose tip 3.6 %, nose root 3.2 (8.1 before
 // the root was refined between bins), chin 3.4, mouth corners 2.6 / 5.1 (27-31 before a lip crease
-// had to reach both sides), inner eye corners 2.1 / 6.9, outer 10.4 / 17.7 (on the isotropic copy the
-// closed fissure is less concave than the fold below it), ear bottoms 3.4 / 3.5, tops 10.8 / 3.2
+// had to reach both sides), inner eye corners 2.1 / 5.3, outer 10.4 / 9.6 (17.7 / 6.9 for the right
+// eye before a weaker crease above the strongest one was taken: on the isotropic copy the closed
+// fissure is less concave than the fold below it), ear bottoms 3.4 / 3.5, tops 10.8 / 3.2
 // (12.5 / 15.6 before the apex of the helix's arc); the isotropic copy's profile has no valley under the nose, so its nose base is the corner behind the
 // front hull (area_separation.h), which gives it its chin and ears (missing before). Against the
 // ground truth all 26 landmarks are found at every resolution. Bounds: the measured spreads with
@@ -215,7 +216,8 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   EXPECT_LT(spread_of(spread, "nose_root"), 0.05);
   EXPECT_LT(spread_of(spread, "chin"), 0.05);
   for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(spread_of(spread, name), 0.075) << name;
-  for(const char* name : {"right_eye_inner", "left_eye_inner"}) EXPECT_LT(spread_of(spread, name), 0.10) << name;
+  for(const char* name : {"right_eye_inner", "left_eye_inner"}) EXPECT_LT(spread_of(spread, name), 0.075) << name;
+  for(const char* name : {"right_eye_outer", "left_eye_outer"}) EXPECT_LT(spread_of(spread, name), 0.145) << name;
   for(const char* name : {"right_ear_bottom", "left_ear_bottom"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   // the ear tops at the apex of the helix's flat arc: 3.2 / 10.8 % (15.6 / 12.5 as the highest vertex)
   EXPECT_LT(spread_of(spread, "right_ear_top"), 0.05);
@@ -225,26 +227,29 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   // front vertex; the two margin paths it replaced were 23-30 % apart) and the lower vermilion border
   // stays above the labiomental fold (2.8-8.2 %; 1.4-6.5 before the refinement, the left one 8.2 from 1.4)
   for(const char* name : {"upper_lip_bottom_mid", "lower_lip_top_mid"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
-  // the nostrils stay out of the columella's reach: measured 7.7 / 4.6 % (the Loop copy's right one
-  // lay on the upper lip below the low nose base before, 16.5 %)
-  for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(spread_of(spread, name), 0.11) << name;
+  // the nostrils stay out of the columella's reach: measured 5.3 / 4.6 % (the Loop copy's right one
+  // lay on the upper lip below the low nose base before, 16.5 %; 7.7 before the right eye's fissure
+  // rule, whose inner corner bounds the nose's half width)
+  for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(spread_of(spread, name), 0.075) << name;
   // the upper vermilion border is the vertex farthest in front of the chord from the lip's edge to the
   // nose base: measured 7.0 / 3.5 / 2.0 % (right / mid / left; 7.0 / 13.5 / 18.0 as the most forward
   // vertex before the deepest dip)
   for(const char* name : {"upper_lip_top_mid", "upper_lip_top_left"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   EXPECT_LT(spread_of(spread, "upper_lip_top_right"), 0.10);
-  // all 53: measured 7.0 % on average (10.8 before the stomion, the auricle's box, the nostrils'
-  // least lateral distance and the ear tops' apex; 7.5 before the upper vermilion's chord), 23 within 5 %
-  EXPECT_LT(mean_spread(spread), 0.10);
+  // all 53: measured 6.5 % on average (10.8 before the stomion, the auricle's box, the nostrils'
+  // least lateral distance and the ear tops' apex; 7.5 before the upper vermilion's chord, 7.0 before
+  // the fissure above the fold), 22 within 5 %; the right lids 8.5-13.2 (12.2-16.3 before)
+  EXPECT_LT(mean_spread(spread), 0.09);
+  for(const char* name : {"nose_middle", "nose_bridge"}) EXPECT_LT(spread_of(spread, name), 0.08) << name;
   for(const char* side : {"right", "left"})
     for(const char* line : {"upper_lip_bottom_", "lower_lip_top_"}) EXPECT_LT(spread_of(spread, line + std::string(side)), 0.15) << line << side;
   for(const char* name : {"lower_lip_bottom_right", "lower_lip_bottom_mid", "lower_lip_bottom_left"}) EXPECT_LT(spread_of(spread, name), 0.09) << name;
   // against the ground truth: the input and its Loop copy meet the median bar (measured 4.77
-  // and 3.96 %), the isotropic copy does not (6.9 %)
+  // and 3.96 %), the isotropic copy does not (6.2 %; 6.9 before the fissure above the fold)
   const std::vector<double> medians = medians_against_truth("mannequin-devil", runs);
   EXPECT_LE(medians[0], 0.05);
   EXPECT_LE(medians[1], 0.05);
-  EXPECT_LT(medians[2], 0.095);
+  EXPECT_LT(medians[2], 0.085);
   for(const auto& r : runs) EXPECT_TRUE(r.landmarks.missing.empty()) << r.name;
   EXPECT_EQ(runs[0].landmarks.landmarks.size(), runs[1].landmarks.landmarks.size()) << "input vs Loop-subdivided";
   EXPECT_EQ(runs[0].k_rule, "seed_table");
@@ -255,7 +260,8 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
 }
 
 // Measured (WaltHead, IOD 21.38): nose tip 3.0 %, outer eye corners 1.4-3.3 %, inner ones 4.5-7.2 %,
-// mouth corners 3.3-7.6 %, chin 2.4 %, nose root 4.0 (8.2 before the root was refined between
+// mouth corners 3.3 / 5.1 % (the right one 7.6 before it followed the lip crease beyond the rim,
+// which the isotropic copies cut short), chin 2.4 %, nose root 4.0 (8.2 before the root was refined between
 // bins). k: the table's 5 on the 8k input, the radius rule's 7 on the 32k Loop copy and 3 on the
 // 4.2k isotropic one; the detailed mode averages |H| over 0.10 head sizes (2, 4 and 2 rings). The
 // open mouth leaves a gap in the copy's midline profile whose inside was taken for the nose base
@@ -278,8 +284,17 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   EXPECT_LT(spread_of(spread, "left_eye_inner"), 0.10);
   EXPECT_LT(spread_of(spread, "nose_root"), 0.06);
   EXPECT_LT(spread_of(spread, "chin"), 0.05);
-  for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(spread_of(spread, name), 0.11) << name;
+  for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(spread_of(spread, name), 0.072) << name;
+  // ... and the lip line's fractions run between the corners (upper_lip_bottom_right 9.1 -> 4.6 %,
+  // lower_lip_top_right 8.8 -> 0.5 %)
+  for(const char* name : {"upper_lip_bottom_right", "lower_lip_top_right"}) EXPECT_LT(spread_of(spread, name), 0.065) << name;
   for(const char* name : {"right_ear_bottom", "left_ear_bottom"}) EXPECT_LT(spread_of(spread, name), 0.10) << name;
+  // the nose's ridge points are surface points at their heights, not the nearest vertex of a 6.6 %
+  // IOD long input edge: nose_middle 7.8 -> 2.7 %, nose_bridge 5.3 -> 4.1 %
+  EXPECT_LT(spread_of(spread, "nose_middle"), 0.05);
+  EXPECT_LT(spread_of(spread, "nose_bridge"), 0.06);
+  // a nostril feature vertex more than 0.15 L behind the subnasale is on the cheek: right 16.7 -> 10.5 %
+  for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(spread_of(spread, name), 0.15) << name;
   // the ear tops at the apex of the helix's arc: 11.6 / 8.5 % (12.5 / 9.8 as the highest vertex)
   for(const char* name : {"right_ear_top", "left_ear_top"}) EXPECT_LT(spread_of(spread, name), 0.165) << name;
   // the ear area merged with the hair: only its part in the auricle's box counts (left upper back
@@ -291,9 +306,10 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   // the upper vermilion border (chord rule, as above): 6.6 / 3.4 / 2.6 % (11.7 / 12.0 / 5.0 before)
   for(const char* name : {"upper_lip_top_mid", "upper_lip_top_left"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   EXPECT_LT(spread_of(spread, "upper_lip_top_right"), 0.095);
-  // all 53: measured 5.45 % on average (7.8 before the stomion, the auricle's box and the ear tops'
-  // apex; 6.0 before the upper vermilion's chord and the shape part as the ear area), 29 within 5 %
-  EXPECT_LT(mean_spread(spread), 0.077);
+  // all 53: measured 4.9 % on average (7.8 before the stomion, the auricle's box and the ear tops'
+  // apex; 6.0 before the upper vermilion's chord and the shape part as the ear area; 5.45 before the
+  // commissures beyond the rim, the nostrils' depth bound and the ridge's surface points), 33 within 5 %
+  EXPECT_LT(mean_spread(spread), 0.065);
   // against the ground truth every resolution meets the median bar (measured 0.0, 1.9, 4.2 %)
   if(hf_test::ground_truth_present("WaltHead")) {
     for(double median : medians_against_truth("WaltHead", runs)) EXPECT_LE(median, 0.05);
