@@ -96,6 +96,30 @@ std::vector<std::vector<std::size_t>> boundary_loops(const TriangleMesh& tm)
 
 namespace internal {
 
+// the mean edge length of the mesh in canonical coordinates (0 without edges)
+template <class TriangleMesh>
+double mean_canonical_edge(const TriangleMesh& tm, const std::vector<Eigen::Vector3d>& canonical)
+{
+  const auto index = get(CGAL::vertex_index, tm);
+  double sum = 0;
+  std::size_t count = 0;
+  for(auto e : edges(tm)) sum += (canonical[get(index, source(e, tm))] - canonical[get(index, target(e, tm))]).norm(), ++count;
+  return count ? sum / double(count) : 0;
+}
+
+// the mesh edges between flagged vertices, as neighbour lists per vertex index
+template <class TriangleMesh>
+std::vector<std::vector<std::size_t>> neighbours_among(const TriangleMesh& tm, const std::vector<char>& flagged)
+{
+  const auto index = get(CGAL::vertex_index, tm);
+  std::vector<std::vector<std::size_t>> neighbours(flagged.size());
+  for(auto e : edges(tm)) {
+    const std::size_t a = get(index, source(e, tm)), b = get(index, target(e, tm));
+    if(flagged[a] && flagged[b]) neighbours[a].push_back(b), neighbours[b].push_back(a);
+  }
+  return neighbours;
+}
+
 // the window of the lip crease (see `find_control_points()`) and its mean |H|: empty when the
 // profile lacks the nose base or the window holds no vertex with an H
 inline std::pair<std::vector<char>, double> lip_window(const std::vector<Eigen::Vector3d>& canonical, const Face_profile& profile,
@@ -137,16 +161,8 @@ std::vector<std::size_t> lip_crease(const TriangleMesh& tm, const std::vector<Ei
   std::vector<char> is_crease(n, 0);
   for(std::size_t i = 0; i < n; ++i) is_crease[i] = in_window[i] && mean_curvature[i] <= -threshold;
   // components of the crease vertices over mesh edges
-  const auto index = get(CGAL::vertex_index, tm);
-  std::vector<std::vector<std::size_t>> neighbours(n);
-  for(auto e : edges(tm)) {
-    const std::size_t a = get(index, source(e, tm)), b = get(index, target(e, tm));
-    if(is_crease[a] && is_crease[b]) neighbours[a].push_back(b), neighbours[b].push_back(a);
-  }
-  double edge_sum = 0;
-  std::size_t n_edges = 0;
-  for(auto e : edges(tm)) edge_sum += (canonical[get(index, source(e, tm))] - canonical[get(index, target(e, tm))]).norm(), ++n_edges;
-  const double band = std::max(0.02 * scale, n_edges ? edge_sum / double(n_edges) : 0.0);
+  const auto neighbours = neighbours_among(tm, is_crease);
+  const double band = std::max(0.02 * scale, mean_canonical_edge(tm, canonical));
   std::vector<char> seen(n, 0);
   std::vector<std::size_t> best;
   double best_span = 0;
@@ -188,12 +204,7 @@ std::array<std::size_t, 2> commissures_beyond_rim(const TriangleMesh& tm, const 
   std::vector<char> walkable(n, 0);
   for(std::size_t i = 0; i < n; ++i) walkable[i] = in_window[i] && mean_curvature[i] <= -threshold;
   for(std::size_t end : ends) walkable[end] = 1;
-  const auto index = get(CGAL::vertex_index, tm);
-  std::vector<std::vector<std::size_t>> neighbours(n);
-  for(auto e : edges(tm)) {
-    const std::size_t a = get(index, source(e, tm)), b = get(index, target(e, tm));
-    if(walkable[a] && walkable[b]) neighbours[a].push_back(b), neighbours[b].push_back(a);
-  }
+  const auto neighbours = neighbours_among(tm, walkable);
   for(std::size_t side = 0; side < 2; ++side) {
     const double sign = side == 0 ? 1 : -1;  // +x is the subject's right
     const Eigen::Vector3d& start = canonical[ends[side]];
@@ -227,12 +238,8 @@ std::array<std::size_t, 2> lip_line_corners(const TriangleMesh& tm, const std::v
   // the lower lip ends about 3/4 of the way from the subnasale to the gnathion (Farkas: sn-sto ~ 22 mm,
   // sto-sl ~ 18 mm, sl-gn ~ 27 mm, so sn-sl is ~ 60 % of sn-gn); without a chin, 1.5 nose lengths
   const double bottom = profile.chin != Face_profile::no_vertex ? top - 0.75 * (top - profile.chin_point.z()) : top - 1.5 * L;
-  const auto index = get(CGAL::vertex_index, tm);
-  double edge_sum = 0;
-  std::size_t n_edges = 0;
-  for(auto e : edges(tm)) edge_sum += (canonical[get(index, source(e, tm))] - canonical[get(index, target(e, tm))]).norm(), ++n_edges;
   // a cell must hold vertices, and the lip line needs a dozen cells across the mouth (~ L wide)
-  const double h = std::max(n_edges ? edge_sum / double(n_edges) : 0.0, L / 20);
+  const double h = std::max(mean_canonical_edge(tm, canonical), L / 20);
   const int half_columns = int(L / h), rows = int((top - bottom) / h) + 1;
   if(half_columns < 2 || rows < 3) return {none, none};
   // the front depth map: the most forward canonical y per (column, row) cell, of the face only (as
@@ -483,10 +490,7 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
     }
   }
 
-  double edge_sum = 0;
-  std::size_t n_edges = 0;
-  if(options.use_ear_shape)
-    for(auto e : edges(tm)) edge_sum += (canonical[get(index, source(e, tm))] - canonical[get(index, target(e, tm))]).norm(), ++n_edges;
+  const double mean_edge = options.use_ear_shape ? internal::mean_canonical_edge(tm, canonical) : 0;
   for(const int ear : {int(right_ear), int(left_ear)}) {
     const std::string side = ear == right_ear ? "right" : "left";
     const std::vector<std::size_t> members = area_members(ear);
@@ -521,7 +525,7 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
     // part of the head side that stands out of the skull
     if(options.use_ear_shape) {
       const Ear_points shape = internal::ear_points_from_canonical(canonical, profile, ear == right_ear ? 1 : -1,
-                                                                   n_edges ? edge_sum / double(n_edges) : 0, options.ear_shape);
+                                                                   mean_edge, options.ear_shape);
       if(shape.found()) {
         auto off_part = [&](std::size_t v) {
           double nearest = std::numeric_limits<double>::infinity();
