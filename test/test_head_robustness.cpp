@@ -175,12 +175,18 @@ std::vector<Resolution> three_resolutions(const Mesh& mesh)
   return {run_at("input", mesh), run_at("loop", loop_subdivided(mesh, 1)), run_at("remeshed", isotropically_remeshed(mesh, 2.25))};
 }
 
+// a rotation, a scaling by 1000 and a translation
+Eigen::Vector3d rigid_motion_with_scale(const Eigen::Vector3d& p)
+{
+  static const Eigen::Matrix3d rotation =
+      (Eigen::AngleAxisd(-1.3, Eigen::Vector3d(3, -1, 2).normalized()) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY())).toRotationMatrix();
+  return 1000 * (rotation * p) + Eigen::Vector3d(-250, 40, 1e4);
+}
+
 Mesh rotated_scaled_translated(Mesh mesh)
 {
-  const Eigen::Matrix3d rotation =
-      (Eigen::AngleAxisd(-1.3, Eigen::Vector3d(3, -1, 2).normalized()) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY())).toRotationMatrix();
   for(auto v : mesh.vertices()) {
-    const Eigen::Vector3d p = 1000 * (rotation * HF::internal::to_eigen(mesh.point(v))) + Eigen::Vector3d(-250, 40, 1e4);
+    const Eigen::Vector3d p = rigid_motion_with_scale(HF::internal::to_eigen(mesh.point(v)));
     mesh.point(v) = HF::Kernel::Point_3(p.x(), p.y(), p.z());
   }
   return mesh;
@@ -326,8 +332,9 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
 // copy (22.7k vertices: the back of the head gets finer, the dense face a little coarser) the lip
 // line corners once took the back of the head for the valley between the lips where a cell of the
 // front depth map held no face vertex (right mouth corner 164 % IOD off). Measured: every landmark
-// found; mannequin-devil median 4.7 %, eye corners 1.8-7.5, mouth corners 8.2 / 5.7, nose tip 2.5;
-// WaltHead (8.1k) median 1.7 %, right mouth corner 7.6, the other corners and the tip 0.0-2.8. The
+// found; mannequin-devil median 4.8 %, eye corners 1.8-7.5, mouth corners 8.2 / 5.7, nose tip 2.5;
+// WaltHead (8.1k) median 1.8 %, right mouth corner 2.7 (7.6 before it followed the lip crease beyond
+// the rim the remesh cut short), the other corners and the tip 0.0-2.8. The
 // median bound on mannequin-devil is the measured value with ~1.4x margin (the 5 % is met
 // on the input and its Loop copy only).
 TEST(HeadRobustness, IsotropicRemeshAtTheInputsEdgeLengthMeetsTheBars)
@@ -359,7 +366,9 @@ TEST(HeadRobustness, IsotropicRemeshAtTheInputsEdgeLengthMeetsTheBars)
 }
 
 // test_head_pipeline.cpp checks mannequin-devil; the frame by symmetry, lengths in head sizes and
-// k from the vertex count make every step equivariant, so the other heads must give the same vertices too
+// k from the vertex count make every step equivariant, so the other heads must give the same vertices
+// too, and the same positions moved along (the nose's middle and bridge are surface points between
+// vertices; measured: equal to within 6e-16 head sizes)
 TEST(HeadRobustness, RotatedScaledTranslatedHeadsGiveTheSameVertices)
 {
   std::size_t heads = 0;
@@ -378,6 +387,7 @@ TEST(HeadRobustness, RotatedScaledTranslatedHeadsGiveTheSameVertices)
       const HF::Landmark* m = moved.landmarks.find(l.name);
       ASSERT_NE(m, nullptr) << path << ": " << l.name;
       EXPECT_EQ(m->vertex, l.vertex) << path << ": " << l.name;
+      EXPECT_LT((m->position - rigid_motion_with_scale(l.position)).norm(), 1e-9 * moved.frame.frame.scale) << path << ": " << l.name;
     }
     EXPECT_EQ(moved.area_of_vertex, original.area_of_vertex) << path;
   }

@@ -151,14 +151,14 @@ Secondary_mesh make_secondary_mesh(const TriangleMesh& tm, VertexPointMap vpm, c
   return m;
 }
 
-/// the frontmost (largest canonical y) surface point at height z within `band` of x = `x`: where the
-/// plane z = const cuts the triangles, clipped to the band; the point and the nearest corner of its
-/// triangle, or {no_vertex} when no triangle reaches there
+/// a point on the surface (canonical) and the mesh vertex nearest it among its triangle's corners.
 struct Surface_hit {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
-  std::size_t vertex = Face_profile::no_vertex;
+  std::size_t vertex = Face_profile::no_vertex;  ///< `no_vertex` when there is no such point
 };
 
+/// the frontmost (largest canonical y) surface point at height z within `band` of x = `x`: where the
+/// plane z = const cuts the triangles, clipped to the band.
 inline Surface_hit frontmost_point_at_height(const Secondary_mesh& m, double x, double band, double z)
 {
   Surface_hit hit;
@@ -432,12 +432,15 @@ inline std::vector<std::string> secondary_control_point_names()
 ///   the profile vertex farthest in front of the chord from the lip's edge to the profile's end
 ///   below the nose base; the lower one the most forward vertex between the lip line and the
 ///   deepest dip below it, the labiomental fold.
-/// - Nose: subnasale = `profile.nose_base`; nose_middle, columella and nose_bridge are the most
-///   forward midline vertices at the heights half way from the tip to the root, half way from
-///   the tip to the subnasale, and of the upper lids' 1/3 and 2/3 points; the nostrils are the
+/// - Nose: subnasale = `profile.nose_base`; nose_middle and nose_bridge are the most forward
+///   surface points of the midline band (`frontmost_point_at_height()`; their `vertex` is the
+///   nearest mesh vertex) at the heights half way from the tip to the root and of the upper lids'
+///   1/3 and 2/3 points; the columella is the most forward midline vertex within half an edge of
+///   the height half way from the tip to the subnasale; the nostrils are the
 ///   nose-area feature vertices (or rim vertices of a nostril hole within half a nose length of
 ///   the midline) farthest lateral plus down from the tip, at least `nostril_min_lateral` of the
-///   nose's half width from the midline; when that vertex lies farther from the
+///   nose's half width from the midline and at most `nostril_max_depth_behind_base` L behind the
+///   subnasale; when that vertex lies farther from the
 ///   midline than the inner eye corners (or `nostril_max_lateral` L without them), i.e. on the
 ///   cheek (beyond `nostril_lateral_tolerance` times it), the most lateral vertex within that half
 ///   width that is concave seen from the front (behind the mean of its neighbours), between the
