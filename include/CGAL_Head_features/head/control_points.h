@@ -120,10 +120,15 @@ std::vector<std::vector<std::size_t>> neighbours_among(const TriangleMesh& tm, c
   return neighbours;
 }
 
-// the window of the lip crease (see `find_control_points()`) and its mean |H|: empty when the
-// profile lacks the nose base or the window holds no vertex with an H
-inline std::pair<std::vector<char>, double> lip_window(const std::vector<Eigen::Vector3d>& canonical, const Face_profile& profile,
-                                                       const std::vector<double>& mean_curvature, double scale)
+// the window of the lip crease (see `find_control_points()`): its vertices (flags per vertex index,
+// empty when the profile lacks the nose base or the window holds no vertex with an H) and mean |H|
+struct Lip_window {
+  std::vector<char> in_window;
+  double mean_abs_h = 0;
+};
+
+inline Lip_window lip_window(const std::vector<Eigen::Vector3d>& canonical, const Face_profile& profile,
+                             const std::vector<double>& mean_curvature, double scale)
 {
   if(profile.nose_base == Face_profile::no_vertex || !(profile.nose_length > 0)) return {};
   const double L = profile.nose_length;
@@ -148,18 +153,24 @@ inline std::pair<std::vector<char>, double> lip_window(const std::vector<Eigen::
   return {std::move(in_window), sum / double(count)};
 }
 
+// the concave vertices of the lip window: H at most minus the window's mean |H|
+inline std::vector<char> concave_in_lip_window(const Lip_window& window, const std::vector<double>& mean_curvature)
+{
+  std::vector<char> concave(window.in_window.size(), 0);
+  for(std::size_t i = 0; i < concave.size(); ++i) concave[i] = window.in_window[i] && mean_curvature[i] <= -window.mean_abs_h;
+  return concave;
+}
+
 // the lip crease: see `find_control_points()`; empty when the profile lacks the nose base
 template <class TriangleMesh>
 std::vector<std::size_t> lip_crease(const TriangleMesh& tm, const std::vector<Eigen::Vector3d>& canonical,
-                                    const Face_profile& profile, const std::vector<double>& mean_curvature, double scale,
-                                    double min_width)
+                                    const Face_profile& profile, const std::vector<double>& mean_curvature,
+                                    const Lip_window& window, double scale, double min_width)
 {
-  const auto [in_window, threshold] = lip_window(canonical, profile, mean_curvature, scale);
-  if(in_window.empty()) return {};
+  if(window.in_window.empty()) return {};
   const double L = profile.nose_length;
   const std::size_t n = canonical.size();
-  std::vector<char> is_crease(n, 0);
-  for(std::size_t i = 0; i < n; ++i) is_crease[i] = in_window[i] && mean_curvature[i] <= -threshold;
+  const std::vector<char> is_crease = concave_in_lip_window(window, mean_curvature);
   // components of the crease vertices over mesh edges
   const auto neighbours = neighbours_among(tm, is_crease);
   const double band = std::max(0.02 * scale, mean_canonical_edge(tm, canonical));
@@ -195,14 +206,12 @@ std::vector<std::size_t> lip_crease(const TriangleMesh& tm, const std::vector<Ei
 template <class TriangleMesh>
 std::array<std::size_t, 2> commissures_beyond_rim(const TriangleMesh& tm, const std::vector<Eigen::Vector3d>& canonical,
                                                   const Face_profile& profile, const std::vector<double>& mean_curvature,
-                                                  double scale, std::array<std::size_t, 2> ends, double reach)
+                                                  const Lip_window& window, std::array<std::size_t, 2> ends, double reach)
 {
-  const auto [in_window, threshold] = lip_window(canonical, profile, mean_curvature, scale);
-  if(in_window.empty() || !(reach > 0)) return ends;
+  if(window.in_window.empty() || !(reach > 0)) return ends;
   const double L = profile.nose_length;
   const std::size_t n = canonical.size();
-  std::vector<char> walkable(n, 0);
-  for(std::size_t i = 0; i < n; ++i) walkable[i] = in_window[i] && mean_curvature[i] <= -threshold;
+  std::vector<char> walkable = concave_in_lip_window(window, mean_curvature);
   for(std::size_t end : ends) walkable[end] = 1;
   const auto neighbours = neighbours_among(tm, walkable);
   for(std::size_t side = 0; side < 2; ++side) {
@@ -459,16 +468,17 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
     add(side + "_eye_inner", extreme(features, [&](const Eigen::Vector3d& c) { return -sign * c.x(); }), name);
   }
 
+  const internal::Lip_window window =
+      signed_mean_curvature.empty() ? internal::Lip_window{} : internal::lip_window(canonical, profile, signed_mean_curvature, frame.scale);
+  const Face_opening* mouth = opening_of(lips);
   const std::vector<std::size_t> crease =
-      options.use_lip_crease && !signed_mean_curvature.empty() ? internal::lip_crease(tm, canonical, profile, signed_mean_curvature, frame.scale,
-                                                                                  options.lip_crease_min_width)
-                                                              : std::vector<std::size_t>{};
-  if(const Face_opening* o = opening_of(lips)) {
+      !mouth && options.use_lip_crease
+          ? internal::lip_crease(tm, canonical, profile, signed_mean_curvature, window, frame.scale, options.lip_crease_min_width)
+          : std::vector<std::size_t>{};
+  if(const Face_opening* o = mouth) {
     std::array<std::size_t, 2> corners{extreme(o->vertices, [](const Eigen::Vector3d& c) { return c.x(); }),
                                        extreme(o->vertices, [](const Eigen::Vector3d& c) { return -c.x(); })};
-    if(!signed_mean_curvature.empty())
-      corners = internal::commissures_beyond_rim(tm, canonical, profile, signed_mean_curvature, frame.scale, corners,
-                                                 options.mouth_corner_reach);
+    corners = internal::commissures_beyond_rim(tm, canonical, profile, signed_mean_curvature, window, corners, options.mouth_corner_reach);
     add("right_mouth_corner", corners[0], "lips");
     add("left_mouth_corner", corners[1], "lips");
   } else if(!crease.empty()) {
