@@ -30,6 +30,14 @@ struct Flat_eye {
   double max_edge = 0;
 };
 
+double longest_edge(const Mesh& mesh)
+{
+  double longest = 0;
+  for(auto ed : mesh.edges())
+    longest = std::max(longest, std::sqrt(CGAL::squared_distance(mesh.point(mesh.source(ed.halfedge())), mesh.point(mesh.target(ed.halfedge())))));
+  return longest;
+}
+
 double ellipse_level(const Flat_eye& e, const Eigen::Vector3d& p)
 {
   return (p.x() / e.a) * (p.x() / e.a) + (p.z() / e.b) * (p.z() / e.b);
@@ -68,9 +76,7 @@ Flat_eye make_flat_eye(bool hole)
   }
   e.outer = best_outer;
   e.inner = best_inner;
-  for(auto ed : e.mesh.edges())
-    e.max_edge = std::max(e.max_edge, std::sqrt(CGAL::squared_distance(e.mesh.point(e.mesh.source(ed.halfedge())),
-                                                                       e.mesh.point(e.mesh.target(ed.halfedge())))));
+  e.max_edge = longest_edge(e.mesh);
   return e;
 }
 
@@ -336,11 +342,7 @@ TEST(SecondaryControlPoints, FrontmostPointAtHeightLiesOnTheSphereAtThatHeight)
   const double radius = 2;
   HF::study::make_icosphere(radius, 3, sphere);
   const HF::internal::Secondary_mesh m = HF::internal::make_secondary_mesh(sphere, sphere.points(), HF::Head_frame{});
-  double longest = 0;
-  for(auto e : sphere.edges()) {
-    const auto h = sphere.halfedge(e);
-    longest = std::max(longest, (HF::internal::to_eigen(sphere.point(sphere.source(h))) - HF::internal::to_eigen(sphere.point(sphere.target(h)))).norm());
-  }
+  const double longest = longest_edge(sphere);
   const double sagitta = longest * longest / (6 * radius), band = 0.1;
   for(const double z : {-1.7, -0.9, 0.0, 0.35, 1.2, 1.9}) {
     const HF::internal::Surface_hit hit = HF::internal::frontmost_point_at_height(m, 0.0, band, z);
