@@ -211,9 +211,12 @@ TEST(EyeFissureHeads, WaltHeadKeepsTheOpeningRule)
   const fs::path path = fs::path(HF_SHARED_DATA_DIR) / "WaltHead.obj";
   if(!fs::exists(path) || !ground_truth_present("WaltHead")) GTEST_SKIP() << path << " or its ground truth is missing";
   const HF::Landmark_score score = score_head(path, "WaltHead");
-  // the eyes are holes: corners and lids are the hole boundary's vertices the annotator picked, exactly
+  // the eyes are holes: the corners are the hole boundary's vertices the annotator picked, exactly; the
+  // lid points are where the boundary crosses the plane at their fraction, on the edge next to the
+  // vertex the annotator picked (measured 0.4-1.4 % IOD), so within the annotation uncertainty of
+  // 0.5 units = 2.3 % IOD
   for(const char* name : corner_names) EXPECT_LT(nme_of(score, name), 1e-9) << name;
-  for(const char* name : lid_names) EXPECT_LT(nme_of(score, name), 1e-9) << name;
+  for(const char* name : lid_names) EXPECT_LT(nme_of(score, name), 0.023) << name;
 }
 
 } // namespace

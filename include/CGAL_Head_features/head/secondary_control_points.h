@@ -383,16 +383,30 @@ inline std::size_t deepest_dip_beyond_lip(const std::vector<Eigen::Vector3d>& ca
   return deepest_valley_bin(forward);
 }
 
-/// the margin vertex nearest the plane orthogonal to the corner line at fraction t; the corners
-/// themselves only when the margin has no other vertex (then `no_vertex`).
-inline std::size_t margin_vertex_at(const Secondary_mesh& m, const Margins& margins, const std::vector<std::size_t>& path, double t)
+/// where the margin crosses the plane orthogonal to the corner line at fraction t: a point on one of
+/// its edges, so that it does not move by up to half an edge with the sampling; of several crossings
+/// (a margin path may zigzag), the one nearest the line's point at t. `vertex` is the nearer end of
+/// that edge other than a corner; `no_vertex` when the margin has no vertex besides the corners.
+inline Surface_hit margin_point_at(const Secondary_mesh& m, const Margins& margins, const std::vector<std::size_t>& path, double t)
 {
-  std::size_t best = Face_profile::no_vertex;
-  double best_gap = std::numeric_limits<double>::infinity();
-  for(std::size_t k = 1; k + 1 < path.size(); ++k)
-    if(const double gap = std::abs(margins.line.along(m.canonical[path[k]]) - t * margins.line.length); gap < best_gap)
-      best_gap = gap, best = path[k];
-  return best;
+  Surface_hit hit;
+  if(path.size() < 3) return hit;
+  const double target = t * margins.line.length;
+  const Eigen::Vector3d on_line = margins.line.first + target * margins.line.direction;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for(std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const Eigen::Vector3d &a = m.canonical[path[k]], &b = m.canonical[path[k + 1]];
+    const double sa = margins.line.along(a) - target, sb = margins.line.along(b) - target;
+    if((sa < 0) == (sb < 0) || sa == sb) continue;
+    const Eigen::Vector3d p = a + sa / (sa - sb) * (b - a);
+    if(const double d = (p - on_line).squaredNorm(); d < best_distance) {
+      best_distance = d;
+      hit.point = p;
+      const bool a_is_corner = k == 0, b_is_corner = k + 2 == path.size();
+      hit.vertex = b_is_corner || (!a_is_corner && (a - p).squaredNorm() <= (b - p).squaredNorm()) ? path[k] : path[k + 1];
+    }
+  }
+  return hit;
 }
 
 } // namespace internal
@@ -416,17 +430,17 @@ inline std::vector<std::string> secondary_control_point_names()
 /// \ingroup HF_head
 /// finds the secondary control points of seed 000 §3.4 from the primary ones already in
 /// `landmarks` (from `find_control_points()`) and appends them to `landmarks.landmarks`, or to
-/// `landmarks.missing` with a reason; earlier entries with the same names are replaced. Every
-/// point is a mesh vertex (`vertex` = mesh vertex index), in input coordinates.
+/// `landmarks.missing` with a reason; earlier entries with the same names are replaced. Points are
+/// in input coordinates; `vertex` is a mesh vertex index, the point itself where not said otherwise.
 ///
 /// - Lids (per eye, between its outer and inner corner): the upper and lower lid margin is the
 ///   boundary loop of the eye opening when the eye is a hole, else two vertex-disjoint cheapest
 ///   paths between the corners that follow the high values of `evaluation` (the feature line);
-///   the point at fraction t is the margin vertex nearest the plane orthogonal to the corner line
-///   at t, t = 1/6, 1/3, 2/3, 5/6 from the outer corner.
+///   the point at fraction t is where the margin crosses the plane orthogonal to the corner line
+///   at t (`margin_point_at()`, a point on a margin edge), t = 1/6, 1/3, 2/3, 5/6 from the outer corner.
 /// - Lips (between the mouth corners, t = 1/4, 1/2, 3/4 from the right one): the lip line (the
 ///   upper lip's lower edge and the lower lip's upper edge) is the halves of the opening's rim on
-///   an open mouth; on a closed one both are the stomion, the bottom of the deepest dip of the
+///   an open mouth (crossed by the plane at t as on the lids); on a closed one both are the stomion, the bottom of the deepest dip of the
 ///   front profile of a slab around the plane at t within `stomion_search_height` of the corner
 ///   line (the lid-style margin paths where the profile has no dip). The upper vermilion border is
 ///   the profile vertex farthest in front of the chord from the lip's edge to the profile's end
@@ -486,6 +500,10 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     if(vertex == none) landmarks.missing.push_back({name, why_not});
     else landmarks.landmarks.push_back({name, m.input[vertex], std::int64_t(vertex), area});
   };
+  auto add_surface_point = [&](const std::string& name, const internal::Surface_hit& hit, const std::string& area, const std::string& why_not) {
+    if(hit.vertex == none) landmarks.missing.push_back({name, why_not});
+    else landmarks.landmarks.push_back({name, frame.from_canonical(hit.point), std::int64_t(hit.vertex), area});
+  };
   // a primary point as a mesh vertex (the given vertex, or the one nearest its position)
   auto primary_vertex = [&](const std::string& name) {
     const Landmark* l = primary.find(name);
@@ -525,9 +543,9 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
           landmarks.missing.push_back({name, problem});
           continue;
         }
-        const std::size_t v = internal::margin_vertex_at(m, margins, lid == std::string("upper") ? margins.upper : margins.lower, p.t);
-        add(name, v, eye, "the " + std::string(lid) + " lid margin (" + margins.source + ") has no vertex between the corners");
-        if(v != none && lid == std::string("upper") && (p.t == 1.0 / 3 || p.t == 2.0 / 3)) upper_lid_heights.push_back(c[v].z());
+        const internal::Surface_hit hit = internal::margin_point_at(m, margins, lid == std::string("upper") ? margins.upper : margins.lower, p.t);
+        add_surface_point(name, hit, eye, "the " + std::string(lid) + " lid margin (" + margins.source + ") has no vertex between the corners");
+        if(hit.vertex != none && lid == std::string("upper") && (p.t == 1.0 / 3 || p.t == 2.0 / 3)) upper_lid_heights.push_back(hit.point.z());
       }
   }
 
@@ -576,7 +594,7 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       // the profile within stomion_search_height of the corner line, where both lips meet (the
       // margin paths would take any two lines of the lips' curvature, which ones depending on the
       // sampling)
-      std::size_t upper = none, lower = none;
+      internal::Surface_hit upper_hit, lower_hit;
       if(!open_mouth) {
         const double line_height = (margins.line.first + p.t * width * margins.line.direction).z();
         const double reach = (options.stomion_search_height + options.lip_search_height) * width;
@@ -589,15 +607,20 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
         const internal::Front_profile across = internal::front_profile(c, in_slab, bottom, top, bin);
         auto bin_of = [&](double z) { return std::size_t(std::max(0.0, (z - bottom) / bin)); };
         const std::size_t dip = internal::deepest_valley_bin(across.front, 0, bin_of(line_height - window), bin_of(line_height + window) + 1);
-        if(dip != across.front.size()) upper = lower = internal::valley_bottom_vertex(across, across.vertex[dip], c, in_slab);
+        if(dip != across.front.size()) {
+          upper_hit.vertex = internal::valley_bottom_vertex(across, across.vertex[dip], c, in_slab);
+          if(upper_hit.vertex != none) upper_hit.point = c[upper_hit.vertex];
+          lower_hit = upper_hit;
+        }
       }
-      if(upper == none) {
-        upper = internal::margin_vertex_at(m, margins, margins.upper, p.t);
-        lower = internal::margin_vertex_at(m, margins, margins.lower, p.t);
+      if(upper_hit.vertex == none) {
+        upper_hit = internal::margin_point_at(m, margins, margins.upper, p.t);
+        lower_hit = internal::margin_point_at(m, margins, margins.lower, p.t);
       }
+      const std::size_t upper = upper_hit.vertex, lower = lower_hit.vertex;
       const std::string no_line = "the lip line (" + margins.source + ") has no vertex between the corners";
-      add(std::string("upper_lip_bottom_") + p.suffix, upper, "lips", no_line);
-      add(std::string("lower_lip_top_") + p.suffix, lower, "lips", no_line);
+      add_surface_point(std::string("upper_lip_bottom_") + p.suffix, upper_hit, "lips", no_line);
+      add_surface_point(std::string("lower_lip_top_") + p.suffix, lower_hit, "lips", no_line);
 
       // the vermilion borders. Below the lip line: the most forward vertex before the labiomental fold,
       // so that a protruding chin is not taken. Above it: the vertex farthest in front of the chord
