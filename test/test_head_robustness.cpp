@@ -242,10 +242,14 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   // vertex before the deepest dip)
   for(const char* name : {"upper_lip_top_mid", "upper_lip_top_left"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   EXPECT_LT(spread_of(spread, "upper_lip_top_right"), 0.10);
-  // all 53: measured 6.5 % on average (10.8 before the stomion, the auricle's box, the nostrils'
+  // all 53: measured 6.27 % on average (10.8 before the stomion, the auricle's box, the nostrils'
   // least lateral distance and the ear tops' apex; 7.5 before the upper vermilion's chord, 7.0 before
-  // the fissure above the fold), 22 within 5 %; the right lids 8.5-13.2 (12.2-16.3 before)
+  // the fissure above the fold, 6.5 before the lid points on the margin's edges and the ear middles on
+  // the surface), 22 within 5 %; the right lids 7.6-10.4 (12.2-16.3 before the fissure above the fold,
+  // 8.5-13.2 as the margin vertex nearest the plane), the ear middles 0.6 / 3.7 (3.9 / 5.4 as the
+  // area vertex nearest the midpoint)
   EXPECT_LT(mean_spread(spread), 0.09);
+  for(const char* name : {"right_ear_middle", "left_ear_middle"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   for(const char* name : {"nose_middle", "nose_bridge"}) EXPECT_LT(spread_of(spread, name), 0.08) << name;
   for(const char* side : {"right", "left"})
     for(const char* line : {"upper_lip_bottom_", "lower_lip_top_"}) EXPECT_LT(spread_of(spread, line + std::string(side)), 0.15) << line << side;
@@ -312,10 +316,22 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   // the upper vermilion border (chord rule, as above): 6.6 / 3.4 / 2.6 % (11.7 / 12.0 / 5.0 before)
   for(const char* name : {"upper_lip_top_mid", "upper_lip_top_left"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   EXPECT_LT(spread_of(spread, "upper_lip_top_right"), 0.095);
-  // all 53: measured 4.9 % on average (7.8 before the stomion, the auricle's box and the ear tops'
+  // the lid points are where the rim crosses the plane at their fraction, on a rim edge: 0.2-4.2 %
+  // (0.2-9.2 as the rim vertex nearest that plane)
+  for(const char* side : {"right", "left"})
+    for(const char* lid : {"upper", "lower"})
+      for(const auto& p : HF::internal::lid_points()) {
+        const std::string name = std::string(side) + "_eye_" + lid + "_lid_" + p.suffix;
+        EXPECT_LT(spread_of(spread, name), 0.06) << name;
+      }
+  // the ear middle is the ear's surface point nearest the midpoint of top and bottom: left 5.0 -> 2.4 %
+  // (the right one 14.9 -> 16.6 follows its top and bottom, which lie 11.6 and 7.2 % apart)
+  EXPECT_LT(spread_of(spread, "left_ear_middle"), 0.035);
+  // all 53: measured 4.33 % on average (7.8 before the stomion, the auricle's box and the ear tops'
   // apex; 6.0 before the upper vermilion's chord and the shape part as the ear area; 5.45 before the
-  // commissures beyond the rim, the nostrils' depth bound and the ridge's surface points), 33 within 5 %
-  EXPECT_LT(mean_spread(spread), 0.065);
+  // commissures beyond the rim, the nostrils' depth bound and the ridge's surface points; 4.9 before
+  // the lid and lip line points on the rim's edges and the ear middle on the surface), 38 within 5 %
+  EXPECT_LT(mean_spread(spread), 0.06);
   // against the ground truth every resolution meets the median bar (measured 0.0, 1.9, 4.2 %)
   if(hf_test::ground_truth_present("WaltHead")) {
     for(double median : medians_against_truth("WaltHead", runs)) EXPECT_LE(median, 0.05);
