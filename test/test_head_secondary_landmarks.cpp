@@ -291,14 +291,16 @@ TEST(SecondaryControlPoints, WaltHead)
   const Scored_head run = score_secondary(path, "WaltHead");
   expect_each_name_once(run.predicted);
   // the eyes, mouth and nostrils are holes, and the hole-boundary rule is how the ground truth
-  // was proposed too: measured 0.00 % IOD for every point found. Bound by the annotation
-  // uncertainty (0.5 units = 2.3 % IOD on the lids, 0.6-0.7 on the lips, 0.8 on the nose).
+  // was proposed too; the annotations are vertices, the lid points and the vermilion borders are
+  // surface points on the rim's edges and the plane's cut: measured 0.4-1.4 % IOD on the lids, 3.2 / 2.7
+  // on the upper / lower vermilion (2.3 / 0.0 as slab vertices). Bound by the annotation
+  // uncertainty (0.5 units = 2.3 % IOD on the lids, 0.6-0.7 = 2.8-3.3 % on the lips, 0.8 on the nose).
   for(const char* side : {"right", "left"})
     for(const char* which : {"upper_lid_outer", "upper_lid_inner", "lower_lid_outer", "lower_lid_inner"}) {
       const std::string name = std::string(side) + "_eye_" + which;
       EXPECT_LT(nme_of(run.score, name), 0.023) << name;
     }
-  for(const char* name : {"upper_lip_top_mid", "lower_lip_bottom_mid"}) EXPECT_LT(nme_of(run.score, name), 0.028) << name;
+  for(const char* name : {"upper_lip_top_mid", "lower_lip_bottom_mid"}) EXPECT_LT(nme_of(run.score, name), 0.033) << name;
   for(const char* name : {"nose_bridge", "right_nostril", "left_nostril"}) EXPECT_LT(nme_of(run.score, name), 0.037) << name;
   // the ear points exist exactly when the ear's top and bottom do
   for(const char* side : {"right", "left"}) {

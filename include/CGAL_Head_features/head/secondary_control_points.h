@@ -469,12 +469,14 @@ inline std::vector<std::string> secondary_control_point_names()
 ///   at t (`margin_point_at()`, a point on a margin edge), t = 1/6, 1/3, 2/3, 5/6 from the outer corner.
 /// - Lips (between the mouth corners, t = 1/4, 1/2, 3/4 from the right one): the lip line (the
 ///   upper lip's lower edge and the lower lip's upper edge) is the halves of the opening's rim on
-///   an open mouth (crossed by the plane at t as on the lids); on a closed one both are the stomion, the bottom of the deepest dip of the
-///   front profile of a slab around the plane at t within `stomion_search_height` of the corner
-///   line (the lid-style margin paths where the profile has no dip). The upper vermilion border is
-///   the profile vertex farthest in front of the chord from the lip's edge to the profile's end
-///   below the nose base; the lower one the most forward vertex between the lip line and the
-///   deepest dip below it, the labiomental fold.
+///   an open mouth (crossed by the plane at t as on the lids); on a closed one both are the
+///   stomion, the bottom of the deepest dip of the front profile of the plane at t (its cut points
+///   with the mesh edges, the most forward per height bin) within `stomion_search_height` of the
+///   corner line (the lid-style margin paths where the profile has no dip). The upper vermilion
+///   border is the profile point farthest in front of the chord from the lip's edge to the
+///   profile's end below the nose base; the lower one the most forward profile point between the
+///   lip line and the deepest dip below it, the labiomental fold. These are surface points; their
+///   `vertex` is the nearer end of the edge they lie on.
 /// - Nose: subnasale = `profile.nose_base`; nose_middle and nose_bridge are the most forward
 ///   surface points of the midline band (`frontmost_point_at_height()`; their `vertex` is the
 ///   nearest mesh vertex) at the heights half way from the tip to the root and of the upper lids'
@@ -592,7 +594,6 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     }
     const bool open_mouth = margins.source == "hole boundary";
     const double width = margins.line.length;
-    const double slab = std::max(1.5 * m.mean_edge, 0.05 * width);
     const double bin = std::max(m.mean_edge, 0.02 * width);
     // the lips and the chin lie in front of the mouth corners: a bin with no vertex on the face
     // must not take one from the back of the head
@@ -603,18 +604,38 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
           landmarks.missing.push_back({line + std::string(p.suffix), problem});
         continue;
       }
-      // the front profile of the slab around the plane at t: per height bin, going from height
-      // `from` toward `to`, the most forward vertex
-      std::vector<std::size_t> in_slab;
+      // the profile of the plane at t: where it cuts the mesh edges (in front of `behind`). The cut points
+      // follow the vertices in `at`, so that profile points and mesh vertices share one index space; a
+      // cut point's vertex is the nearer end of its edge. A slab of vertices around the plane instead
+      // scattered the points by up to its half width along the lip line.
+      std::vector<Eigen::Vector3d> at(c);
+      std::vector<std::size_t> in_plane, nearer_end;
       for(std::size_t i = 0; i < n; ++i)
-        if(c[i].y() > behind && std::abs(margins.line.along(c[i]) - p.t * width) <= 0.5 * slab) in_slab.push_back(i);
+        for(std::size_t j : m.neighbours[i]) {
+          if(j < i) continue;
+          const double si = margins.line.along(c[i]) - p.t * width, sj = margins.line.along(c[j]) - p.t * width;
+          if((si < 0) == (sj < 0) || si == sj) continue;
+          const Eigen::Vector3d point = c[i] + si / (si - sj) * (c[j] - c[i]);
+          if(!(point.y() > behind)) continue;
+          in_plane.push_back(at.size());
+          at.push_back(point);
+          nearer_end.push_back(std::abs(si) <= std::abs(sj) ? i : j);
+        }
+      auto hit_of = [&](std::size_t k) {
+        internal::Surface_hit hit;
+        if(k == none) return hit;
+        hit.point = at[k];
+        hit.vertex = k < n ? k : nearer_end[k - n];
+        return hit;
+      };
+      // per height bin, going from height `from` toward `to`, the most forward profile point
       auto front_profile = [&](double from, double to) {
         const double extent = std::abs(to - from), direction = to < from ? -1 : 1;
         std::vector<std::size_t> front(std::max<std::size_t>(1, std::size_t(std::ceil(extent / bin))), none);
-        for(std::size_t i : in_slab) {
-          const double d = direction * (c[i].z() - from);
+        for(std::size_t i : in_plane) {
+          const double d = direction * (at[i].z() - from);
           if(d > 0 && d < extent)
-            if(std::size_t& f = front[std::min(front.size() - 1, std::size_t(d / bin))]; f == none || c[i].y() > c[f].y()) f = i;
+            if(std::size_t& f = front[std::min(front.size() - 1, std::size_t(d / bin))]; f == none || at[i].y() > at[f].y()) f = i;
         }
         return front;
       };
@@ -629,25 +650,20 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
         const double line_height = (margins.line.first + p.t * width * margins.line.direction).z();
         const double reach = (options.stomion_search_height + options.lip_search_height) * width;
         const double top = std::max(std::min(line_height + reach, nose_base), line_height + bin);
-        // bins count up from the profile's bottom here, and the stomion is the slab vertex nearest the
+        // bins count up from the profile's bottom here, and the stomion is the profile point nearest the
         // bottom of the parabola through the dip's bin and its neighbours (`valley_bottom_vertex()`,
-        // as for the nose root): a bin's front vertex sits on the groove's wall when the groove is
+        // as for the nose root): a bin's front point sits on the groove's wall when the groove is
         // narrower than a bin
         const double bottom = line_height - reach, window = options.stomion_search_height * width;
-        const internal::Front_profile across = internal::front_profile(c, in_slab, bottom, top, bin);
+        const internal::Front_profile across = internal::front_profile(at, in_plane, bottom, top, bin);
         auto bin_of = [&](double z) { return std::size_t(std::max(0.0, (z - bottom) / bin)); };
         const std::size_t dip = internal::deepest_valley_bin(across.front, 0, bin_of(line_height - window), bin_of(line_height + window) + 1);
-        if(dip != across.front.size()) {
-          upper_hit.vertex = internal::valley_bottom_vertex(across, across.vertex[dip], c, in_slab);
-          if(upper_hit.vertex != none) upper_hit.point = c[upper_hit.vertex];
-          lower_hit = upper_hit;
-        }
+        if(dip != across.front.size()) upper_hit = lower_hit = hit_of(internal::valley_bottom_vertex(across, across.vertex[dip], at, in_plane));
       }
       if(upper_hit.vertex == none) {
         upper_hit = internal::margin_point_at(m, margins, margins.upper, p.t);
         lower_hit = internal::margin_point_at(m, margins, margins.lower, p.t);
       }
-      const std::size_t upper = upper_hit.vertex, lower = lower_hit.vertex;
       const std::string no_line = "the lip line (" + margins.source + ") has no vertex between the corners";
       add_surface_point(std::string("upper_lip_bottom_") + p.suffix, upper_hit, "lips", no_line);
       add_surface_point(std::string("lower_lip_top_") + p.suffix, lower_hit, "lips", no_line);
@@ -664,29 +680,30 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
         const auto first = std::find_if(front.begin(), front.end(), filled);
         const auto last = std::find_if(front.rbegin(), front.rend(), filled);
         if(first == front.end()) return none;
-        const std::size_t edge = open_mouth ? upper : *first, end = *last;
-        const Eigen::Vector3d &a = c[edge], &e = c[end];
+        const Eigen::Vector3d &a = open_mouth ? upper_hit.point : at[*first], &e = at[*last];
         std::size_t best = none;
         double best_gap = -std::numeric_limits<double>::infinity();
         for(std::size_t f : front) {
           if(f == none) continue;
-          const double s = e.z() != a.z() ? (c[f].z() - a.z()) / (e.z() - a.z()) : 0;
-          if(const double gap = c[f].y() - (a.y() + s * (e.y() - a.y())); gap > best_gap) best_gap = gap, best = f;
+          const double s = e.z() != a.z() ? (at[f].z() - a.z()) / (e.z() - a.z()) : 0;
+          if(const double gap = at[f].y() - (a.y() + s * (e.y() - a.y())); gap > best_gap) best_gap = gap, best = f;
         }
         return best;
       };
       auto lower_vermilion = [&](const std::vector<std::size_t>& front) {
-        const std::size_t fold = internal::deepest_dip_beyond_lip(c, front, !open_mouth);
+        const std::size_t fold = internal::deepest_dip_beyond_lip(at, front, !open_mouth);
         std::size_t best = none;
         for(std::size_t k = 0; k < fold; ++k)
-          if(front[k] != none && (best == none || c[front[k]].y() > c[best].y())) best = front[k];
+          if(front[k] != none && (best == none || at[front[k]].y() > at[best].y())) best = front[k];
         return best;
       };
-      const double upper_end = upper == none ? 0 : std::max(std::min(c[upper].z() + options.lip_search_height * width, nose_base), c[upper].z() + bin);
-      const std::size_t top = upper == none ? none : upper_vermilion(front_profile(c[upper].z(), upper_end));
-      const std::size_t bottom = lower == none ? none : lower_vermilion(front_profile(c[lower].z(), c[lower].z() - options.lip_search_height * width));
-      add(std::string("upper_lip_top_") + p.suffix, top, "lips", upper == none ? no_line : "no vertex above the lip line");
-      add(std::string("lower_lip_bottom_") + p.suffix, bottom, "lips", lower == none ? no_line : "no vertex below the lip line");
+      const bool have_upper = upper_hit.vertex != none, have_lower = lower_hit.vertex != none;
+      const double upper_z = upper_hit.point.z(), lower_z = lower_hit.point.z();
+      const double upper_end = std::max(std::min(upper_z + options.lip_search_height * width, nose_base), upper_z + bin);
+      const std::size_t top = have_upper ? upper_vermilion(front_profile(upper_z, upper_end)) : none;
+      const std::size_t bottom = have_lower ? lower_vermilion(front_profile(lower_z, lower_z - options.lip_search_height * width)) : none;
+      add_surface_point(std::string("upper_lip_top_") + p.suffix, hit_of(top), "lips", have_upper ? "no profile point above the lip line" : no_line);
+      add_surface_point(std::string("lower_lip_bottom_") + p.suffix, hit_of(bottom), "lips", have_lower ? "no profile point below the lip line" : no_line);
     }
   }
 
