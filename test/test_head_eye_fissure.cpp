@@ -185,9 +185,11 @@ TEST(EyeFissureHeads, MannequinDevilCorners)
   if(!fs::exists(path)) GTEST_SKIP() << path << " is missing (run ./setup.sh samples)";
   if(!ground_truth_present("mannequin-devil")) GTEST_SKIP() << "the ground truth in " << HF_SHARED_DATA_DIR << " is missing";
   const HF::Landmark_score score = score_head(path, "mannequin-devil");
-  // measured (fissure rule, factors 3 -> 1.5): corners 4.7 / 4.8 / 5.8 / 3.6 % IOD (right outer, right inner,
-  // left inner, left outer; the area rule gave 8.4 / 5.8 / 6.2 / 4.4, a fixed factor 1.5 gave 8.4 for the right
-  // outer corner, whose weaker crease runs on past the canthus). The 5 % goal is missed by the left inner corner.
+  // measured (fissure rule, factors 3 -> 1.5): corners 5.6 / 4.8 / 5.8 / 4.2 % IOD (right outer, right inner,
+  // left inner, left outer; 4.7 and 3.6 for the outer ones at the crease's last vertex rather than its threshold
+  // crossing beyond it; the area rule gave 8.4 / 5.8 / 6.2 / 4.4, a fixed factor 1.5 gave 8.4 for the right
+  // outer corner, whose weaker crease runs on past the canthus). The 5 % goal is missed by the right outer and
+  // left inner corners.
   // The annotation's own uncertainty is 0.3 units (2.2 % IOD); the bound leaves ~1.5 % above the worst corner.
   for(const char* name : corner_names) EXPECT_LT(nme_of(score, name), 0.075) << name;
 }
@@ -198,8 +200,8 @@ TEST(EyeFissureHeads, SfmReferenceCorners)
   if(!fs::exists(path) || !ground_truth_present("sfm_reference")) GTEST_SKIP() << path << " or its ground truth is missing";
   const HF::Landmark_score score = score_head(path, "sfm_reference");
   // before the fissure rule no eye was found at all (all 12 missing). Measured: inner corners 0.0 % IOD, outer
-  // 7.5 (the crease stops one vertex short of the canthus), lids 0.0-5.1 (feature-line margins between the
-  // corners); the mesh is exactly symmetric, so both sides measure the same. Without the band around the
+  // 7.2 (7.5 at the crease's last vertex, one vertex short of the canthus), lids 1.1-5.2 (feature-line margins
+  // between the corners); the mesh is exactly symmetric, so both sides measure the same. Without the band around the
   // crease's line the inner corners were 11.5 % off, on the nose's side wall. The edges here are ~5 % IOD
   // long: the corners are held to the 10 %, the lids to half an edge above the worst one.
   for(const char* name : lid_names) EXPECT_LT(nme_of(score, name), 0.075) << name;

@@ -149,13 +149,15 @@ TEST(HeadPipeline, MannequinLandmarks)
   EXPECT_LT(nme_of(s, "nose_root"), 0.05);
   EXPECT_LT(nme_of(s, "chin"), 0.10);
   // the eyes are sculpted shut: the corners are the ends of the palpebral fissure's crease
-  // (eye_fissure.h; measured 4.7 / 4.8 / 5.8 / 3.6 % IOD); the bar for corners is 10 %
+  // (eye_fissure.h; measured 5.6 / 4.2 / 4.8 / 5.8 % IOD, right and left outer, right and left inner);
+  // the bar for corners is 10 %
   for(const char* name : {"right_eye_outer", "left_eye_outer", "right_eye_inner", "left_eye_inner"})
     EXPECT_LT(nme_of(s, name), 0.10) << name;
   for(const char* name : {"right_ear_top", "right_ear_bottom", "left_ear_top", "left_ear_bottom"})
     EXPECT_LT(nme_of(s, name), 0.15) << name;
   // the bar: median over all 26 ground-truth landmarks (missing ones count as infinite)
-  // at most 5 % IOD; measured 4.85 % (6.0 before the fissure rule), a narrow pass
+  // at most 5 % IOD; measured 4.97 % (6.0 before the fissure rule, 4.74 with the outer eye corners at the
+  // crease's last vertex rather than its threshold crossing), a narrow pass
   EXPECT_LE(s.median_nme_all, 0.05);
   // the mouth is open but not a hole and has no concave crease: the lip line's ends in the front
   // depth map give the corners (measured 6.5 / 5.5 % IOD)
@@ -260,7 +262,7 @@ TEST(HeadPipeline, FaceOnlyScanReportsEarsMissing)
   // taken for a feature); the ground-truth corners are its ends (measured 0.00 % IOD)
   for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(nme_of(s, name), 0.05) << name;
   // the bars over the 20 ground-truth landmarks: every eye corner <= 10 % IOD (measured 0.0 inner,
-  // 7.5 outer) and the median <= 5 % (measured 3.9; the outer eye corners, 7.5, and the nostrils, 7.3, are the worst)
+  // 7.2 outer) and the median <= 5 % (measured 3.0; the nostrils, 7.3, and the outer eye corners are the worst)
   for(const char* name : {"right_eye_outer", "right_eye_inner", "left_eye_inner", "left_eye_outer"})
     EXPECT_LT(nme_of(s, name), 0.10) << name;
   EXPECT_LE(s.median_nme_all, 0.05);

@@ -223,7 +223,9 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   EXPECT_LT(spread_of(spread, "chin"), 0.05);
   for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(spread_of(spread, name), 0.075) << name;
   for(const char* name : {"right_eye_inner", "left_eye_inner"}) EXPECT_LT(spread_of(spread, name), 0.075) << name;
-  for(const char* name : {"right_eye_outer", "left_eye_outer"}) EXPECT_LT(spread_of(spread, name), 0.145) << name;
+  // the outer corners at the crease's threshold crossing beyond its last vertex: 7.2 / 5.3 % (9.6 / 10.4
+  // at that vertex, where the coarse copy's crease stops up to an edge short)
+  for(const char* name : {"right_eye_outer", "left_eye_outer"}) EXPECT_LT(spread_of(spread, name), 0.10) << name;
   for(const char* name : {"right_ear_bottom", "left_ear_bottom"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   // the ear tops at the apex of the helix's flat arc: 3.2 / 10.8 % (15.6 / 12.5 as the highest vertex)
   EXPECT_LT(spread_of(spread, "right_ear_top"), 0.05);
@@ -245,24 +247,26 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   // prominences; which one stands out more from the chord changes with the sampling
   for(const char* name : {"upper_lip_top_mid", "upper_lip_top_left"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   EXPECT_LT(spread_of(spread, "upper_lip_top_right"), 0.22);
-  // all 53: measured 6.24 % on average (10.8 before the stomion, the auricle's box, the nostrils'
+  // all 53: measured 5.67 % on average (10.8 before the stomion, the auricle's box, the nostrils'
   // least lateral distance and the ear tops' apex; 7.5 before the upper vermilion's chord, 7.0 before
   // the fissure above the fold, 6.5 before the lid points on the margin's edges, the ear middles on
-  // the surface and the lip profiles on the plane's cut), 23 within 5 %; the right lids 7.6-10.4 (12.2-16.3 before the fissure above the fold,
-  // 8.5-13.2 as the margin vertex nearest the plane), the ear middles 0.6 / 3.7 (3.9 / 5.4 as the
-  // area vertex nearest the midpoint)
+  // the surface and the lip profiles on the plane's cut, 6.24 before the outer corners' threshold
+  // crossing), 23 within 5 %; the right lids 5.7-9.2 (12.2-16.3 before the fissure above the fold,
+  // 8.5-13.2 as the margin vertex nearest the plane, 7.6-10.4 before the crossing), the ear middles
+  // 0.6 / 3.7 (3.9 / 5.4 as the area vertex nearest the midpoint)
   EXPECT_LT(mean_spread(spread), 0.09);
   for(const char* name : {"right_ear_middle", "left_ear_middle"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   for(const char* name : {"nose_middle", "nose_bridge"}) EXPECT_LT(spread_of(spread, name), 0.08) << name;
   for(const char* side : {"right", "left"})
     for(const char* line : {"upper_lip_bottom_", "lower_lip_top_"}) EXPECT_LT(spread_of(spread, line + std::string(side)), 0.15) << line << side;
   for(const char* name : {"lower_lip_bottom_right", "lower_lip_bottom_mid", "lower_lip_bottom_left"}) EXPECT_LT(spread_of(spread, name), 0.085) << name;
-  // against the ground truth: the input and its Loop copy meet the median bar (measured 4.74
-  // and 3.96 %), the isotropic copy does not (6.7 %; 6.9 before the fissure above the fold)
+  // against the ground truth: the input and its Loop copy meet the median bar (measured 4.97
+  // and 4.18 %; 4.74 and 3.96 with the outer corners at the crease's last vertex), the isotropic copy
+  // does not (5.21 %; 6.7 at that vertex, 6.9 before the fissure above the fold)
   const std::vector<double> medians = medians_against_truth("mannequin-devil", runs);
   EXPECT_LE(medians[0], 0.05);
   EXPECT_LE(medians[1], 0.05);
-  EXPECT_LT(medians[2], 0.085);
+  EXPECT_LT(medians[2], 0.07);
   for(const auto& r : runs) EXPECT_TRUE(r.landmarks.missing.empty()) << r.name;
   EXPECT_EQ(runs[0].landmarks.landmarks.size(), runs[1].landmarks.landmarks.size()) << "input vs Loop-subdivided";
   EXPECT_EQ(runs[0].k_rule, "seed_table");

@@ -62,6 +62,10 @@ struct Eye_fissure_options {
 struct Eye_fissure {
   std::vector<std::size_t> crease;
   std::size_t inner = Face_profile::no_vertex, outer = Face_profile::no_vertex;
+  /// the corners' positions (canonical): the inner one is the vertex `inner`'s; the outer one is where
+  /// the crease's threshold is crossed on an edge from `outer` to a neighbour outside the crease,
+  /// the crossing farthest from the midline (`outer`'s own position when there is none)
+  Eigen::Vector3d inner_point = Eigen::Vector3d::Zero(), outer_point = Eigen::Vector3d::Zero();
   std::string problem;
   bool found() const { return inner != Face_profile::no_vertex && outer != Face_profile::no_vertex; }
 };
@@ -102,7 +106,9 @@ inline std::vector<std::vector<std::size_t>> single_linkage_clusters(const std::
 /// is concave too; on mannequin-devil's 2.25x coarser isotropic copy it is the more concave one,
 /// and the right outer corner was 15.3 % IOD off the ground truth, 6.0 with this rule).
 /// The corners are the crease vertices closest to (inner) and farthest from (outer) the midline
-/// among those within `band_half_width` L of the crease's concavity-weighted median height.
+/// among those within `band_half_width` L of the crease's concavity-weighted median height; the
+/// outer corner's position is where k2, linear along the edges, crosses the threshold beyond it
+/// (k2 counts as 0 outside the window).
 ///
 /// \param canonical the canonical position per vertex index
 /// \param profile the midline profile; without nose tip, root and length no window can be placed
@@ -177,7 +183,7 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
   std::string rejected;
   // the factors are counted, not accumulated, so that the weakest one is reached exactly
   const std::size_t steps = std::size_t(std::floor((options.strongest_crease_factor - options.crease_factor) / options.crease_factor_step + 1e-9));
-  double fissure_height = 0;
+  double fissure_height = 0, fissure_threshold = 0;
   for(std::size_t step = 0; step <= steps; ++step) {
     Eye_fissure widest;
     const double factor = step == steps ? options.crease_factor : options.strongest_crease_factor - double(step) * options.crease_factor_step;
@@ -215,7 +221,29 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
     // the fold between the lower lid and the cheek is concave too, and on a coarse mesh it can be the
     // more concave one: a weaker crease lying above the band of the one taken is the fissure
     const double height = 0.5 * (canonical[widest.inner].z() + canonical[widest.outer].z());
-    if(!fissure.found() || height > fissure_height + options.band_half_width * L) fissure = std::move(widest), fissure_height = height;
+    if(!fissure.found() || height > fissure_height + options.band_half_width * L)
+      fissure = std::move(widest), fissure_height = height, fissure_threshold = threshold;
+  }
+  if(fissure.found()) {
+    // with k2 linear along an edge the crease ends where k2 crosses the threshold, between its last
+    // vertex and a neighbour outside it, so that the outer corner does not stop up to an edge short
+    // with the sampling (measured: mannequin-devil's outer corners 9.6 / 10.4 -> 7.2 / 5.3 % IOD apart
+    // between resolutions). Medially the crease runs on down the nose's side wall, and the same step
+    // took sfm_reference's inner corners 0.0 -> 4.0 % off the ground truth: the inner one stays a vertex.
+    fissure.inner_point = canonical[fissure.inner];
+    fissure.outer_point = canonical[fissure.outer];
+    for(auto v : vertices(tm)) {
+      if(get(index, v) != fissure.outer) continue;
+      const double k_end = min_curvature_of_vertex[fissure.outer];
+      for(auto u : vertices_around_target(halfedge(v, tm), tm)) {
+        const std::size_t j = get(index, u);
+        const double k = min_curvature_of_vertex[j];
+        if(!(k > fissure_threshold)) continue;
+        const Eigen::Vector3d p = canonical[fissure.outer] + (fissure_threshold - k_end) / (k - k_end) * (canonical[j] - canonical[fissure.outer]);
+        if(lateral(p) > lateral(fissure.outer_point)) fissure.outer_point = p;
+      }
+      break;
+    }
   }
   if(!fissure.found()) fissure.problem = rejected;
   return fissure;

@@ -307,12 +307,10 @@ inline double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3
 /// loop (an open eye or mouth) passing near the corners, or else two vertex-disjoint cheapest
 /// paths through the strip around the corner line that favour high `evaluation` (the feature line
 /// of the area, seed 000 §3.4: "by the feature detection we get the border of the lips, eyes").
-inline Margins find_margins(const Secondary_mesh& m, std::size_t a, std::size_t b, const std::vector<double>& evaluation,
-                            const Secondary_control_point_options& options)
+inline Margins find_margins(const Secondary_mesh& m, std::size_t a, std::size_t b, const Eigen::Vector3d& ca, const Eigen::Vector3d& cb,
+                            const std::vector<double>& evaluation, const Secondary_control_point_options& options)
 {
   Margins margins;
-  const Eigen::Vector3d& ca = m.canonical[a];
-  const Eigen::Vector3d& cb = m.canonical[b];
   const double width = (cb - ca).norm();
   if(!(width > 0)) {
     margins.problem = "the two corners coincide";
@@ -414,17 +412,25 @@ inline std::size_t deepest_dip_beyond_lip(const std::vector<Eigen::Vector3d>& ca
 
 /// where the margin crosses the plane orthogonal to the corner line at fraction t: a point on one of
 /// its edges, so that it does not move by up to half an edge with the sampling; of several crossings
-/// (a margin path may zigzag), the one nearest the line's point at t. `vertex` is the nearer end of
-/// that edge other than a corner; `no_vertex` when the margin has no vertex besides the corners.
+/// (a margin path may zigzag), the one nearest the line's point at t. The margin's ends are the
+/// corner line's ends. `vertex` is the nearer end of that edge other than a corner; `no_vertex` when
+/// the margin has no vertex besides the corners.
 inline Surface_hit margin_point_at(const Secondary_mesh& m, const Margins& margins, const std::vector<std::size_t>& path, double t)
 {
   Surface_hit hit;
   if(path.size() < 3) return hit;
   const double target = t * margins.line.length;
   const Eigen::Vector3d on_line = margins.line.first + target * margins.line.direction;
+  // the margin runs from the corner points themselves, which may lie between vertices, on an edge of
+  // the path's end vertex
+  auto point_of = [&](std::size_t k) -> Eigen::Vector3d {
+    if(k == 0) return margins.line.first;
+    if(k + 1 == path.size()) return margins.line.first + margins.line.length * margins.line.direction;
+    return m.canonical[path[k]];
+  };
   double best_distance = std::numeric_limits<double>::infinity();
   for(std::size_t k = 0; k + 1 < path.size(); ++k) {
-    const Eigen::Vector3d &a = m.canonical[path[k]], &b = m.canonical[path[k + 1]];
+    const Eigen::Vector3d a = point_of(k), b = point_of(k + 1);
     const double sa = margins.line.along(a) - target, sb = margins.line.along(b) - target;
     if((sa < 0) == (sb < 0) || sa == sb) continue;
     const Eigen::Vector3d p = a + sa / (sa - sb) * (b - a);
@@ -547,6 +553,8 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       if(const double d = (m.input[i] - l->position).squaredNorm(); d < best_distance) best_distance = d, best = i;
     return best;
   };
+  // a found primary point's position (canonical), which may lie between vertices
+  auto primary_point = [&](const std::string& name) { return frame.to_canonical(primary.find(name)->position); };
   auto why_missing = [&](const std::string& name) {
     for(const auto& mis : primary.missing)
       if(mis.name == name) return name + " is missing (" + mis.reason + ")";
@@ -565,7 +573,7 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     if(outer == none) problem = why_missing(eye + "_outer");
     else if(inner == none) problem = why_missing(eye + "_inner");
     else {
-      margins = internal::find_margins(m, outer, inner, evaluation, options);
+      margins = internal::find_margins(m, outer, inner, primary_point(eye + "_outer"), primary_point(eye + "_inner"), evaluation, options);
       if(!margins.problem.empty()) problem = "no lid margin between the " + eye + " corners: " + margins.problem;
     }
     for(const char* lid : {"upper", "lower"})
@@ -589,7 +597,7 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     if(right == none) problem = why_missing("right_mouth_corner");
     else if(left == none) problem = why_missing("left_mouth_corner");
     else {
-      margins = internal::find_margins(m, right, left, evaluation, options);
+      margins = internal::find_margins(m, right, left, primary_point("right_mouth_corner"), primary_point("left_mouth_corner"), evaluation, options);
       if(!margins.problem.empty()) problem = "no lip line between the mouth corners: " + margins.problem;
     }
     const bool open_mouth = margins.source == "hole boundary";
