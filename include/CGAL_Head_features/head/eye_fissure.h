@@ -134,6 +134,7 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
   const auto index = get(CGAL::vertex_index, tm);
 
   std::vector<std::size_t> window;
+  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> window_vertex;  // parallel to `window`
   std::vector<double> min_curvature;
   std::vector<double> min_curvature_of_vertex(canonical.size(), 0);
   double abs_mean_sum = 0;
@@ -147,6 +148,7 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
     const auto estimate = meyer_curvatures_at(v, tm, Meyer_options{}, np);
     if(!estimate.is_valid()) continue;
     window.push_back(i);
+    window_vertex.push_back(v);
     min_curvature.push_back(CGAL::to_double(estimate.k2));
     min_curvature_of_vertex[i] = min_curvature.back();
     abs_mean_sum += std::abs(CGAL::to_double(estimate.mean));
@@ -232,17 +234,14 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
     // took sfm_reference's inner corners 0.0 -> 4.0 % off the ground truth: the inner one stays a vertex.
     fissure.inner_point = canonical[fissure.inner];
     fissure.outer_point = canonical[fissure.outer];
-    for(auto v : vertices(tm)) {
-      if(get(index, v) != fissure.outer) continue;
-      const double k_end = min_curvature_of_vertex[fissure.outer];
-      for(auto u : vertices_around_target(halfedge(v, tm), tm)) {
-        const std::size_t j = get(index, u);
-        const double k = min_curvature_of_vertex[j];
-        if(!(k > fissure_threshold)) continue;
-        const Eigen::Vector3d p = canonical[fissure.outer] + (fissure_threshold - k_end) / (k - k_end) * (canonical[j] - canonical[fissure.outer]);
-        if(lateral(p) > lateral(fissure.outer_point)) fissure.outer_point = p;
-      }
-      break;
+    const auto outer = window_vertex[std::size_t(std::find(window.begin(), window.end(), fissure.outer) - window.begin())];
+    const double k_end = min_curvature_of_vertex[fissure.outer];
+    for(auto u : vertices_around_target(halfedge(outer, tm), tm)) {
+      const std::size_t j = get(index, u);
+      const double k = min_curvature_of_vertex[j];
+      if(!(k > fissure_threshold)) continue;
+      const Eigen::Vector3d p = canonical[fissure.outer] + (fissure_threshold - k_end) / (k - k_end) * (canonical[j] - canonical[fissure.outer]);
+      if(lateral(p) > lateral(fissure.outer_point)) fissure.outer_point = p;
     }
   }
   if(!fissure.found()) fissure.problem = rejected;

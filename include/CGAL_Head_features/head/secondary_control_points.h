@@ -606,18 +606,21 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     // the lips and the chin lie in front of the mouth corners: a bin with no vertex on the face
     // must not take one from the back of the head
     const double behind = right == none || left == none ? 0 : std::min(c[right].y(), c[left].y()) - options.lip_search_height * width;
+    // the profile of the plane at t: where it cuts the mesh edges (in front of `behind`). The cut points
+    // follow the vertices in `at`, so that profile points and mesh vertices share one index space; a
+    // cut point's vertex is the nearer end of its edge. A slab of vertices around the plane instead
+    // scattered the points by up to its half width along the lip line.
+    std::vector<Eigen::Vector3d> at(c);
+    std::vector<std::size_t> in_plane, nearer_end;
     for(const auto& p : internal::lip_points()) {
       if(!problem.empty()) {
         for(const char* line : {"upper_lip_top_", "upper_lip_bottom_", "lower_lip_top_", "lower_lip_bottom_"})
           landmarks.missing.push_back({line + std::string(p.suffix), problem});
         continue;
       }
-      // the profile of the plane at t: where it cuts the mesh edges (in front of `behind`). The cut points
-      // follow the vertices in `at`, so that profile points and mesh vertices share one index space; a
-      // cut point's vertex is the nearer end of its edge. A slab of vertices around the plane instead
-      // scattered the points by up to its half width along the lip line.
-      std::vector<Eigen::Vector3d> at(c);
-      std::vector<std::size_t> in_plane, nearer_end;
+      at.resize(n);
+      in_plane.clear();
+      nearer_end.clear();
       for(std::size_t i = 0; i < n; ++i)
         for(std::size_t j : m.neighbours[i]) {
           if(j < i) continue;
@@ -676,8 +679,8 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       add_surface_point(std::string("upper_lip_bottom_") + p.suffix, upper_hit, "lips", no_line);
       add_surface_point(std::string("lower_lip_top_") + p.suffix, lower_hit, "lips", no_line);
 
-      // the vermilion borders. Below the lip line: the most forward vertex before the labiomental fold,
-      // so that a protruding chin is not taken. Above it: the vertex farthest in front of the chord
+      // the vermilion borders. Below the lip line: the most forward point before the labiomental fold,
+      // so that a protruding chin is not taken. Above it: the point farthest in front of the chord
       // from the lip's edge (the rim of an open mouth, the first bin above the groove of a closed one)
       // to the profile's end at the nose base. The upper lips of the sample heads are nearly upright,
       // so their most forward vertex was any of several along them; and stopping at the deepest dip
