@@ -213,6 +213,17 @@ inline std::size_t deepest_behind_front_hull(const Front_profile& p, const std::
   return deepest;
 }
 
+// the mean edge length of the mesh in canonical coordinates (0 without edges)
+template <class TriangleMesh>
+double mean_canonical_edge(const TriangleMesh& tm, const std::vector<Eigen::Vector3d>& canonical)
+{
+  const auto index = get(CGAL::vertex_index, tm);
+  double sum = 0;
+  std::size_t count = 0;
+  for(auto e : edges(tm)) sum += (canonical[get(index, source(e, tm))] - canonical[get(index, target(e, tm))]).norm(), ++count;
+  return count ? sum / double(count) : 0;
+}
+
 /// the indices of the vertices labelled `area`.
 inline std::vector<std::size_t> vertices_of_area(const std::vector<std::int32_t>& areas, int area)
 {
@@ -344,13 +355,7 @@ Area_separation_report separate_head_areas(const TriangleMesh& tm, const Head_fr
   for(auto v : vertices(tm)) canonical[get(index, v)] = frame.to_canonical(internal::to_eigen(get(vpm, v)));
 
   Area_separation_report report;
-  double edge_sum = 0;
-  std::size_t n_edges = 0;
-  for(auto e : edges(tm)) {
-    edge_sum += (canonical[get(index, source(e, tm))] - canonical[get(index, target(e, tm))]).norm();
-    ++n_edges;
-  }
-  const double mean_edge = n_edges ? edge_sum / double(n_edges) : 0;
+  const double mean_edge = internal::mean_canonical_edge(tm, canonical);
   // a vertex in nearly every height bin, narrow next to the nose
   report.profile = find_face_profile(canonical, nose_tip, frame.scale, std::max(0.02 * frame.scale, mean_edge));
 

@@ -96,17 +96,6 @@ std::vector<std::vector<std::size_t>> boundary_loops(const TriangleMesh& tm)
 
 namespace internal {
 
-// the mean edge length of the mesh in canonical coordinates (0 without edges)
-template <class TriangleMesh>
-double mean_canonical_edge(const TriangleMesh& tm, const std::vector<Eigen::Vector3d>& canonical)
-{
-  const auto index = get(CGAL::vertex_index, tm);
-  double sum = 0;
-  std::size_t count = 0;
-  for(auto e : edges(tm)) sum += (canonical[get(index, source(e, tm))] - canonical[get(index, target(e, tm))]).norm(), ++count;
-  return count ? sum / double(count) : 0;
-}
-
 // the mesh edges between flagged vertices, as neighbour lists per vertex index
 template <class TriangleMesh>
 std::vector<std::vector<std::size_t>> neighbours_among(const TriangleMesh& tm, const std::vector<char>& flagged)

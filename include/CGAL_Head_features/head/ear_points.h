@@ -314,10 +314,7 @@ Ear_points find_ear_points(const TriangleMesh& tm, const Head_frame& frame, cons
   const auto index = get(CGAL::vertex_index, tm);
   std::vector<Eigen::Vector3d> canonical(num_vertices(tm));
   for(auto v : vertices(tm)) canonical[get(index, v)] = frame.to_canonical(internal::to_eigen(get(vpm, v)));
-  double sum = 0;
-  std::size_t count = 0;
-  for(auto e : edges(tm)) sum += (canonical[get(index, source(e, tm))] - canonical[get(index, target(e, tm))]).norm(), ++count;
-  return internal::ear_points_from_canonical(canonical, profile, right_side ? 1 : -1, count ? sum / double(count) : 0, options);
+  return internal::ear_points_from_canonical(canonical, profile, right_side ? 1 : -1, internal::mean_canonical_edge(tm, canonical), options);
 }
 
 } // namespace CGAL_Head_features

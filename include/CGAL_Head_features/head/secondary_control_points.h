@@ -158,6 +158,15 @@ struct Surface_hit {
   std::size_t vertex = Face_profile::no_vertex;  ///< `no_vertex` when there is no such point
 };
 
+/// the corner of triangle `t` nearest the point `p` (canonical).
+inline std::size_t nearest_corner(const Secondary_mesh& m, const std::array<std::size_t, 3>& t, const Eigen::Vector3d& p)
+{
+  std::size_t nearest = t[0];
+  for(std::size_t corner : t)
+    if((m.canonical[corner] - p).squaredNorm() < (m.canonical[nearest] - p).squaredNorm()) nearest = corner;
+  return nearest;
+}
+
 /// the frontmost (largest canonical y) surface point at height z within `band` of x = `x`: where the
 /// plane z = const cuts the triangles, clipped to the band.
 inline Surface_hit frontmost_point_at_height(const Secondary_mesh& m, double x, double band, double z)
@@ -166,9 +175,7 @@ inline Surface_hit frontmost_point_at_height(const Secondary_mesh& m, double x, 
   auto offer = [&](const Eigen::Vector3d& p, const std::array<std::size_t, 3>& t) {
     if(std::abs(p.x() - x) > band || (hit.vertex != Face_profile::no_vertex && p.y() <= hit.point.y())) return;
     hit.point = p;
-    hit.vertex = t[0];
-    for(std::size_t corner : t)
-      if((m.canonical[corner] - p).squaredNorm() < (m.canonical[hit.vertex] - p).squaredNorm()) hit.vertex = corner;
+    hit.vertex = nearest_corner(m, t, p);
   };
   for(const auto& t : m.triangles) {
     // the cut is a segment between two edge crossings; y is linear along it, so its frontmost point
@@ -213,9 +220,7 @@ inline Surface_hit nearest_point_on_triangles_among(const Secondary_mesh& m, con
     if(const double d = (e - target).squaredNorm(); d < best) {
       best = d;
       hit.point = e;
-      hit.vertex = t[0];
-      for(std::size_t corner : t)
-        if((m.canonical[corner] - e).squaredNorm() < (m.canonical[hit.vertex] - e).squaredNorm()) hit.vertex = corner;
+      hit.vertex = nearest_corner(m, t, e);
     }
   }
   return hit;
