@@ -204,8 +204,10 @@ Mesh rotated_scaled_translated(Mesh mesh)
 // had to reach both sides), inner eye corners 2.1 / 5.3, outer 10.4 / 9.6 (17.7 / 6.9 for the right
 // eye before a weaker crease above the strongest one was taken: on the isotropic copy the closed
 // fissure is less concave than the fold below it), ear bottoms 3.4 / 3.5, tops 10.8 / 3.2
-// (12.5 / 15.6 before the apex of the helix's arc); the isotropic copy's profile has no valley under the nose, so its nose base is the corner behind the
-// front hull (area_separation.h), which gives it its chin and ears (missing before). Against the
+// (12.5 / 15.6 before the apex of the helix's arc); the nose base is the profile's point deepest behind its front hull
+// (area_separation.h): subnasale 6.3 %, columella 2.8 (9.1 / 13.7 when it was the deepest valley, a dent in the
+// nearly upright upper lip wherever the sampling put it; the isotropic copy, with no valley there, lost its chin
+// and ears before the hull rule). Against the
 // ground truth all 26 landmarks are found at every resolution. Bounds: the measured spreads with
 // about 1.4x margin.
 TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
@@ -241,20 +243,23 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   // rule, whose inner corner bounds the nose's half width)
   for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(spread_of(spread, name), 0.075) << name;
   // the upper vermilion border is the profile point farthest in front of the chord from the lip's edge to
-  // the nose base: measured 15.8 / 3.4 / 2.1 % (right / mid / left; 7.0 / 3.5 / 2.0 on a slab's vertices
+  // the nose base: measured 5.7 / 3.3 / 2.4 % (right / mid / left; 7.0 / 3.5 / 2.0 on a slab's vertices
   // rather than the plane's cut, 7.0 / 13.5 / 18.0 as the most forward vertex before the deepest dip).
   // The plane at t = 1/4 crosses the right fang below the lip's overhang, so the profile has two
-  // prominences; which one stands out more from the chord changes with the sampling
+  // prominences; with the nose base in the sulcus of the lip (above) the chord's end moved with the
+  // sampling and the right point took one or the other, 15.8 % apart
   for(const char* name : {"upper_lip_top_mid", "upper_lip_top_left"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
-  EXPECT_LT(spread_of(spread, "upper_lip_top_right"), 0.22);
-  // all 53: measured 5.67 % on average (10.8 before the stomion, the auricle's box, the nostrils'
+  EXPECT_LT(spread_of(spread, "upper_lip_top_right"), 0.08);
+  EXPECT_LT(spread_of(spread, "subnasale"), 0.09);
+  EXPECT_LT(spread_of(spread, "columella"), 0.05);
+  // all 53: measured 5.15 % on average, 24 within 5 % (5.67 and 23 with the nose base at the deepest valley; 10.8 before the stomion, the auricle's box, the nostrils'
   // least lateral distance and the ear tops' apex; 7.5 before the upper vermilion's chord, 7.0 before
   // the fissure above the fold, 6.5 before the lid points on the margin's edges, the ear middles on
   // the surface and the lip profiles on the plane's cut, 6.24 before the outer corners' threshold
-  // crossing), 23 within 5 %; the right lids 5.7-9.2 (12.2-16.3 before the fissure above the fold,
+  // crossing); the right lids 5.7-9.2 (12.2-16.3 before the fissure above the fold,
   // 8.5-13.2 as the margin vertex nearest the plane, 7.6-10.4 before the crossing), the ear middles
   // 0.6 / 3.7 (3.9 / 5.4 as the area vertex nearest the midpoint)
-  EXPECT_LT(mean_spread(spread), 0.09);
+  EXPECT_LT(mean_spread(spread), 0.075);
   for(const char* name : {"right_ear_middle", "left_ear_middle"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   for(const char* name : {"nose_middle", "nose_bridge"}) EXPECT_LT(spread_of(spread, name), 0.08) << name;
   for(const char* side : {"right", "left"})

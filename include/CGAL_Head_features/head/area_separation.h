@@ -138,10 +138,10 @@ inline std::size_t deepest_valley_bin(const std::vector<double>& front, double m
 }
 
 // the vertex of the deepest valley of a midline profile (see `deepest_valley_bin()`); bins without
-// vertices (holes) are skipped, and a valley no deeper than `min_depth` is none
-inline std::size_t deepest_valley(const Front_profile& p, double min_depth = 0)
+// vertices (holes) are skipped
+inline std::size_t deepest_valley(const Front_profile& p)
 {
-  const std::size_t b = deepest_valley_bin(p.front, min_depth);
+  const std::size_t b = deepest_valley_bin(p.front);
   return b == p.front.size() ? Face_profile::no_vertex : p.vertex[b];
 }
 
@@ -256,7 +256,8 @@ inline std::vector<std::size_t> members_at_least_mean(const std::vector<std::siz
 /// finds the midline profile points of a face given in canonical coordinates: the nose root
 /// (the deepest valley of the front profile from the tip up to 0.65 head sizes above it; the
 /// sellion lies 0.43-0.46 above it on the sample heads, the brow and horns farther up), the nose
-/// base (the deepest valley within 0.7 nose lengths below the tip) and the chin (the gnathion:
+/// base (the point deepest behind the profile's front hull within 0.7 nose lengths below the tip:
+/// the corner where the receding columella meets the upper lip) and the chin (the gnathion:
 /// the midline vertex farthest out in the forward-down diagonal within half a nose length below
 /// and behind the pogonion, the most forward midline vertex 0.9 to 2.2 nose lengths below the nose base).
 inline Face_profile find_face_profile(const std::vector<Eigen::Vector3d>& canonical, std::size_t nose_tip,
@@ -295,13 +296,12 @@ inline Face_profile find_face_profile(const std::vector<Eigen::Vector3d>& canoni
   const double L = profile.nose_length;
 
   // the nose base lies above the mouth: an open mouth leaves a gap in the profile, and the deepest
-  // valley below it is the mouth's inside. A profile without a valley there (a lip that does not rise
-  // again at this sampling) has its base at the corner behind its front hull; a valley shallower than
-  // 0.005 L is noise on a receding lip (WaltHead's measures 0.0014 L, the shallowest real ones, on
-  // sfm_reference and mannequin-devil, 0.015 and 0.022 L).
+  // point below it is the mouth's inside. The deepest valley instead of the corner behind the front hull
+  // was a dent in a nearly upright upper lip wherever the sampling put it (measured: mannequin-devil's
+  // base 0.52 / 0.47 / 0.34 L below the tip on the input and its Loop and isotropic copies, the corner
+  // lies at ~0.27 L; its subnasale 9.1 -> 6.3 % IOD apart between them, its columella 13.7 -> 2.8).
   const internal::Front_profile below_tip = internal::above_highest_gap(internal::front_profile(canonical, midline, t.z() - 0.7 * L, t.z(), bin));
-  profile.nose_base = internal::deepest_valley(below_tip, 0.005 * L);
-  if(profile.nose_base == Face_profile::no_vertex) profile.nose_base = internal::deepest_behind_front_hull(below_tip, canonical);
+  profile.nose_base = internal::deepest_behind_front_hull(below_tip, canonical);
   if(profile.nose_base == Face_profile::no_vertex) {
     profile.problems.push_back("nose_base: the midline profile below the nose tip has no valley");
     return profile;
