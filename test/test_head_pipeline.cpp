@@ -248,7 +248,7 @@ TEST(FaceProfile, NoseBaseIsAboveTheMouthGap)
   EXPECT_NEAR(profile.base.z(), -0.2, 0.03);
 }
 
-// the SFM reference face: a face only, 845 vertices; the nose tip and the chin hold, the ears must
+// the SFM reference face: a face only, 845 vertices; the nose tip holds, the ears must
 // be reported missing rather than invented.
 TEST(HeadPipeline, FaceOnlyScanReportsEarsMissing)
 {
@@ -262,7 +262,8 @@ TEST(HeadPipeline, FaceOnlyScanReportsEarsMissing)
   // taken for a feature); the ground-truth corners are its ends (measured 0.00 % IOD)
   for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(nme_of(s, name), 0.05) << name;
   // the bars over the 20 ground-truth landmarks: every eye corner <= 10 % IOD (measured 0.0 inner,
-  // 7.2 outer) and the median <= 5 % (measured 3.0; the nostrils, 7.3, and the outer eye corners are the worst)
+  // 7.2 outer) and the median <= 5 % (measured 3.0; the nostrils and the chin, 8.9 and 8.8, are the worst: the
+  // coarse profile puts the nose base on the columella's slope)
   for(const char* name : {"right_eye_outer", "right_eye_inner", "left_eye_inner", "left_eye_outer"})
     EXPECT_LT(nme_of(s, name), 0.10) << name;
   EXPECT_LE(s.median_nme_all, 0.05);

@@ -325,8 +325,9 @@ TEST(SecondaryControlPoints, SfmReference)
       EXPECT_EQ(run.predicted.find(name) != nullptr, corners) << name;
     }
   }
-  // measured 0.00 and 4.1 % IOD on the lips and 7.3 % IOD on the nostrils (11.9 before a feature
-  // vertex more than 0.15 L behind the subnasale was taken for the cheek): the mesh's edges are
+  // measured 0.00 and 4.1 % IOD on the lips and 8.9 % IOD on the nostrils (7.3 with the nose base at the
+  // profile's deepest valley rather than its front hull's corner; 11.9 before a feature vertex more than
+  // 0.15 L behind the subnasale was taken for the cheek): the mesh's edges are
   // ~8 % IOD long, so a one-vertex miss costs that much
   EXPECT_LT(nme_of(run.score, "upper_lip_top_mid"), 0.03);
   EXPECT_LT(nme_of(run.score, "lower_lip_bottom_mid"), 0.07);
