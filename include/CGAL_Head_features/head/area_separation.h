@@ -303,7 +303,7 @@ inline Face_profile find_face_profile(const std::vector<Eigen::Vector3d>& canoni
   const internal::Front_profile below_tip = internal::above_highest_gap(internal::front_profile(canonical, midline, t.z() - 0.7 * L, t.z(), bin));
   profile.nose_base = internal::deepest_behind_front_hull(below_tip, canonical);
   if(profile.nose_base == Face_profile::no_vertex) {
-    profile.problems.push_back("nose_base: the midline profile below the nose tip has no valley");
+    profile.problems.push_back("nose_base: the midline profile below the nose tip has no point behind its front hull (no corner under the nose)");
     return profile;
   }
   profile.base = canonical[profile.nose_base];
