@@ -442,7 +442,7 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
       const Eye_fissure fissure = find_eye_fissure(tm, canonical, profile, eye, options.eye_fissure, np);
       if(fissure.found()) {
         set.landmarks.push_back({side + "_eye_outer", frame.from_canonical(fissure.outer_point), std::int64_t(fissure.outer), name});
-        set.landmarks.push_back({side + "_eye_inner", frame.from_canonical(fissure.inner_point), std::int64_t(fissure.inner), name});
+        add(side + "_eye_inner", fissure.inner, name);
         continue;
       }
       no_fissure = "; no palpebral fissure: " + fissure.problem;

@@ -617,6 +617,9 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     // scattered the points by up to its half width along the lip line.
     std::vector<Eigen::Vector3d> at(c);
     std::vector<std::size_t> in_plane, nearer_end;
+    // each vertex's position along the corner line, shared by the three planes
+    std::vector<double> along_line(problem.empty() ? n : 0);
+    for(std::size_t i = 0; i < along_line.size(); ++i) along_line[i] = margins.line.along(c[i]);
     for(const auto& p : internal::lip_points()) {
       if(!problem.empty()) {
         for(const char* line : {"upper_lip_top_", "upper_lip_bottom_", "lower_lip_top_", "lower_lip_bottom_"})
@@ -629,7 +632,7 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       for(std::size_t i = 0; i < n; ++i)
         for(std::size_t j : m.neighbours[i]) {
           if(j < i) continue;
-          const double si = margins.line.along(c[i]) - p.t * width, sj = margins.line.along(c[j]) - p.t * width;
+          const double si = along_line[i] - p.t * width, sj = along_line[j] - p.t * width;
           if((si < 0) == (sj < 0) || si == sj) continue;
           const Eigen::Vector3d point = c[i] + si / (si - sj) * (c[j] - c[i]);
           if(!(point.y() > behind)) continue;
