@@ -252,15 +252,19 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   EXPECT_LT(spread_of(spread, "upper_lip_top_right"), 0.08);
   EXPECT_LT(spread_of(spread, "subnasale"), 0.09);
   EXPECT_LT(spread_of(spread, "columella"), 0.05);
-  // all 53: measured 5.15 % on average, 24 within 5 % (5.67 and 23 with the nose base at the deepest valley; 10.8 before the stomion, the auricle's box, the nostrils'
+  // all 53: measured 5.29 % on average, 23 within 5 % (5.15 and 24 with the ear middles as the area's point
+  // nearest the midpoint; 5.67 and 23 with the nose base at the deepest valley; 10.8 before the stomion, the auricle's box, the nostrils'
   // least lateral distance and the ear tops' apex; 7.5 before the upper vermilion's chord, 7.0 before
   // the fissure above the fold, 6.5 before the lid points on the margin's edges, the ear middles on
   // the surface and the lip profiles on the plane's cut, 6.24 before the outer corners' threshold
   // crossing); the right lids 5.7-9.2 (12.2-16.3 before the fissure above the fold,
-  // 8.5-13.2 as the margin vertex nearest the plane, 7.6-10.4 before the crossing), the ear middles
-  // 0.6 / 3.7 (3.9 / 5.4 as the area vertex nearest the midpoint)
+  // 8.5-13.2 as the margin vertex nearest the plane, 7.6-10.4 before the crossing). The ear middles
+  // (seen from the side) follow the midpoint of their top and bottom: right 3.4 % (top and bottom 3.1 /
+  // 3.5 apart), left 8.3 (its top 10.8); 0.6 / 3.7 as the area's point nearest the midpoint, 3.9 / 5.4 as
+  // its vertex nearest it
   EXPECT_LT(mean_spread(spread), 0.075);
-  for(const char* name : {"right_ear_middle", "left_ear_middle"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
+  EXPECT_LT(spread_of(spread, "right_ear_middle"), 0.05);
+  EXPECT_LT(spread_of(spread, "left_ear_middle"), 0.09);
   for(const char* name : {"nose_middle", "nose_bridge"}) EXPECT_LT(spread_of(spread, name), 0.08) << name;
   for(const char* side : {"right", "left"})
     for(const char* line : {"upper_lip_bottom_", "lower_lip_top_"}) EXPECT_LT(spread_of(spread, line + std::string(side)), 0.15) << line << side;
@@ -337,10 +341,12 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
         const std::string name = std::string(side) + "_eye_" + lid + "_lid_" + p.suffix;
         EXPECT_LT(spread_of(spread, name), 0.06) << name;
       }
-  // the ear middle is the ear's surface point nearest the midpoint of top and bottom: left 5.0 -> 2.4 %
-  // (the right one 14.9 -> 16.6 follows its top and bottom, which lie 11.6 and 7.2 % apart)
-  EXPECT_LT(spread_of(spread, "left_ear_middle"), 0.035);
-  // all 53: measured 4.15 % on average (7.8 before the stomion, the auricle's box and the ear tops'
+  // the ear middle seen from the side, on the lateral line through the midpoint of top and bottom:
+  // right 4.7 %, left 4.5 (16.6 / 2.4 as the ear area's point nearest the midpoint: the area merges
+  // with the hair, and its extent changes with the sampling; 14.9 / 5.0 as its vertex nearest it)
+  for(const char* name : {"right_ear_middle", "left_ear_middle"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
+  // all 53: measured 3.97 % on average, 42 within 5 % (4.15 and 41 with the ear middles as the area's
+  // point nearest the midpoint; 7.8 before the stomion, the auricle's box and the ear tops'
   // apex; 6.0 before the upper vermilion's chord and the shape part as the ear area; 5.45 before the
   // commissures beyond the rim, the nostrils' depth bound and the ridge's surface points; 4.9 before
   // the lid and lip line points on the rim's edges, the ear middle on the surface and the lip

@@ -14,6 +14,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <utility>
 
 namespace HF = CGAL_Head_features;
 namespace fs = std::filesystem;
@@ -362,4 +363,29 @@ TEST(SecondaryControlPoints, FrontmostPointAtHeightLiesOnTheSphereAtThatHeight)
   }
   EXPECT_EQ(HF::internal::frontmost_point_at_height(m, 0.0, band, radius + 0.1).vertex, HF::Face_profile::no_vertex);
   EXPECT_EQ(HF::internal::frontmost_point_at_height(m, 5.0, band, 0.0).vertex, HF::Face_profile::no_vertex) << "the band misses the sphere";
+}
+
+// The ear middle is where the lateral line through a (y, z) pierces the outermost sheet: on an
+// inscribed sphere that point lies at those y and z exactly, on the side `sign` points to, and at most
+// a triangle's sagitta inside the sphere; a line beside the sphere meets nothing.
+TEST(SecondaryControlPoints, OutermostPointOnLateralLineLiesOnTheSphereOnThatSide)
+{
+  Mesh sphere;
+  const double radius = 2;
+  HF::study::make_icosphere(radius, 3, sphere);
+  const HF::internal::Secondary_mesh m = HF::internal::make_secondary_mesh(sphere, sphere.points(), HF::Head_frame{});
+  const double longest = longest_edge(sphere);
+  const double sagitta = longest * longest / (6 * radius);
+  for(const double sign : {1.0, -1.0})
+    for(const auto& [y, z] : {std::pair{0.0, 0.0}, std::pair{0.7, -0.4}, std::pair{-1.1, 1.3}, std::pair{1.5, 0.9}}) {
+      const HF::internal::Surface_hit hit = HF::internal::outermost_point_on_lateral_line(m, sign, y, z);
+      ASSERT_NE(hit.vertex, HF::Face_profile::no_vertex) << y << " " << z;
+      EXPECT_NEAR(hit.point.y(), y, 1e-12);
+      EXPECT_NEAR(hit.point.z(), z, 1e-12);
+      EXPECT_GT(sign * hit.point.x(), 0) << "the outer sheet on the side sign points to";
+      EXPECT_LE(hit.point.norm(), radius + 1e-12);
+      EXPECT_GE(hit.point.norm(), radius - sagitta) << y << " " << z;
+      EXPECT_LE((m.canonical[hit.vertex] - hit.point).norm(), longest);
+    }
+  EXPECT_EQ(HF::internal::outermost_point_on_lateral_line(m, 1.0, 0.0, radius + 0.1).vertex, HF::Face_profile::no_vertex);
 }

@@ -14,7 +14,6 @@
 #include <CGAL_Head_features/head/landmarks.h>
 #include <CGAL_Head_features/internal/eigen_helpers.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
@@ -200,28 +199,24 @@ inline Surface_hit frontmost_point_at_height(const Secondary_mesh& m, double x, 
   return hit;
 }
 
-/// the point of the triangles whose corners are all `members` nearest `target` (canonical), and the
-/// corner nearest it; `no_vertex` when no triangle has all its corners among them.
-inline Surface_hit nearest_point_on_triangles_among(const Secondary_mesh& m, const std::vector<std::size_t>& members, const Eigen::Vector3d& target)
+/// the outermost surface point (largest `sign` * canonical x) on the lateral line through canonical
+/// (y, z): where that line pierces the triangles seen along x, and the corner nearest it;
+/// `no_vertex` when the line meets none.
+inline Surface_hit outermost_point_on_lateral_line(const Secondary_mesh& m, double sign, double y, double z)
 {
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  auto point = [](const Eigen::Vector3d& e) { return K::Point_3(e.x(), e.y(), e.z()); };
-  std::vector<char> member(m.canonical.size(), 0);
-  for(std::size_t i : members) member[i] = 1;
   Surface_hit hit;
-  double best = std::numeric_limits<double>::infinity();
-  const K::Point_3 q = point(target);
   for(const auto& t : m.triangles) {
-    if(!member[t[0]] || !member[t[1]] || !member[t[2]]) continue;
-    const K::Triangle_3 triangle(point(m.canonical[t[0]]), point(m.canonical[t[1]]), point(m.canonical[t[2]]));
-    if(triangle.is_degenerate()) continue;
-    const K::Point_3 p = K().construct_projected_point_3_object()(triangle, q);
-    const Eigen::Vector3d e(p.x(), p.y(), p.z());
-    if(const double d = (e - target).squaredNorm(); d < best) {
-      best = d;
-      hit.point = e;
-      hit.vertex = nearest_corner(m, t, e);
-    }
+    const Eigen::Vector3d &a = m.canonical[t[0]], &b = m.canonical[t[1]], &c = m.canonical[t[2]];
+    // (y, z) in barycentric coordinates of the triangle seen along x
+    const double det = (b.y() - a.y()) * (c.z() - a.z()) - (c.y() - a.y()) * (b.z() - a.z());
+    if(!(std::abs(det) > 0)) continue;
+    const double wb = ((y - a.y()) * (c.z() - a.z()) - (c.y() - a.y()) * (z - a.z())) / det;
+    const double wc = ((b.y() - a.y()) * (z - a.z()) - (y - a.y()) * (b.z() - a.z())) / det;
+    if(wb < 0 || wc < 0 || wb + wc > 1) continue;
+    const Eigen::Vector3d p = a + wb * (b - a) + wc * (c - a);
+    if(hit.vertex != Face_profile::no_vertex && sign * p.x() <= sign * hit.point.x()) continue;
+    hit.point = p;
+    hit.vertex = nearest_corner(m, t, p);
   }
   return hit;
 }
@@ -504,8 +499,9 @@ inline std::vector<std::string> secondary_control_point_names()
 /// - Ears (seed's v3, v4, v5): within the auricle's box (between the ear top and bottom heights,
 ///   from 0.25 ear heights in front of them to 0.6 behind, lateral of the nearer one to the
 ///   midline), the ear-area feature vertex farthest back within the top / bottom quarter of the
-///   ear height, and the ear area's surface point nearest the middle of the ear top and bottom
-///   (`nearest_point_on_triangles_among()`). When the top
+///   ear height, and the outermost surface point on the lateral line through the middle of the
+///   ear top and bottom (`outermost_point_on_lateral_line()`): the ear's middle seen from the
+///   side, where the auricle stands out of the head. When the top
 ///   or bottom is no vertex of the ear area (it came from the ear's shape), the ear's part standing
 ///   out of the skull (`find_ear_points()` with `ear_shape`) is the area.
 ///
@@ -887,10 +883,11 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     const double quarter = options.ear_rim_fraction * height;
     add(side + "_ear_upper_back", farthest_back(c[top].z() - quarter, c[top].z()), head_area_name(ear), "no ear feature vertex in the top quarter");
     add(side + "_ear_lower_back", farthest_back(c[bottom].z(), c[bottom].z() + quarter), head_area_name(ear), "no ear feature vertex in the bottom quarter");
-    // the ear's surface point nearest the midpoint, as the nearest vertex jumps by up to an edge with the
-    // sampling; that vertex where no triangle has all its corners in the area
+    // seen from the side, not as the area's point nearest the midpoint: the area's extent changes with
+    // the sampling (WaltHead's merges with the hair), and its nearest point moved up to 16.6 % IOD
+    // between resolutions; the area vertex nearest the midpoint where the line meets no triangle
     const Eigen::Vector3d midpoint = 0.5 * (c[top] + c[bottom]);
-    internal::Surface_hit middle = internal::nearest_point_on_triangles_among(m, members, midpoint);
+    internal::Surface_hit middle = internal::outermost_point_on_lateral_line(m, ear == right_ear ? 1 : -1, midpoint.y(), midpoint.z());
     if(middle.vertex == none)
       for(std::size_t i : members)
         if(middle.vertex == none || (c[i] - midpoint).squaredNorm() < (middle.point - midpoint).squaredNorm()) middle.vertex = i, middle.point = c[i];
