@@ -319,8 +319,10 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   // IOD long input edge: nose_middle 7.8 -> 2.7 %, nose_bridge 5.3 -> 4.1 %
   EXPECT_LT(spread_of(spread, "nose_middle"), 0.05);
   EXPECT_LT(spread_of(spread, "nose_bridge"), 0.06);
-  // a nostril feature vertex more than 0.15 L behind the subnasale is on the cheek: right 16.7 -> 10.5 %
-  for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(spread_of(spread, name), 0.15) << name;
+  // the nostrils are holes: their rims' lateral-inferior vertices, 1.3 / 2.5 % apart (10.5 / 8.3 as the
+  // nose-area feature vertex farthest lateral plus down, which on the 2.25x copy, whose nostrils are
+  // three-vertex holes, lay on the alar crease; 16.7 / 8.3 before the depth bound)
+  for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   // the ear tops at the apex of the helix's arc: 11.6 / 8.5 % (12.5 / 9.8 as the highest vertex)
   for(const char* name : {"right_ear_top", "left_ear_top"}) EXPECT_LT(spread_of(spread, name), 0.165) << name;
   // the ear area merged with the hair: only its part in the auricle's box counts (left upper back
@@ -345,13 +347,13 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   // right 4.7 %, left 4.5 (16.6 / 2.4 as the ear area's point nearest the midpoint: the area merges
   // with the hair, and its extent changes with the sampling; 14.9 / 5.0 as its vertex nearest it)
   for(const char* name : {"right_ear_middle", "left_ear_middle"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
-  // all 53: measured 3.97 % on average, 42 within 5 % (4.15 and 41 with the ear middles as the area's
-  // point nearest the midpoint; 7.8 before the stomion, the auricle's box and the ear tops'
+  // all 53: measured 3.69 % on average, 44 within 5 % (3.97 and 42 with the nostrils among the nose
+  // area's feature vertices; 4.15 and 41 with the ear middles as the area's point nearest the midpoint; 7.8 before the stomion, the auricle's box and the ear tops'
   // apex; 6.0 before the upper vermilion's chord and the shape part as the ear area; 5.45 before the
   // commissures beyond the rim, the nostrils' depth bound and the ridge's surface points; 4.9 before
   // the lid and lip line points on the rim's edges, the ear middle on the surface and the lip
   // profiles on the plane's cut), 41 within 5 %
-  EXPECT_LT(mean_spread(spread), 0.06);
+  EXPECT_LT(mean_spread(spread), 0.045);
   // against the ground truth every resolution meets the median bar (measured 0.87, 1.37, 3.42 %;
   // the annotations are vertices, the lid and lip points surface points now)
   if(hf_test::ground_truth_present("WaltHead")) {

@@ -487,9 +487,10 @@ inline std::vector<std::string> secondary_control_point_names()
 ///   surface points of the midline band (`frontmost_point_at_height()`; their `vertex` is the
 ///   nearest mesh vertex) at the heights half way from the tip to the root and of the upper lids'
 ///   1/3 and 2/3 points; the columella is the most forward midline vertex within half an edge of
-///   the height half way from the tip to the subnasale; the nostrils are the
-///   nose-area feature vertices (or rim vertices of a nostril hole within half a nose length of
-///   the midline) farthest lateral plus down from the tip, at least `nostril_min_lateral` of the
+///   the height half way from the tip to the subnasale; a nostril modelled as a hole (an opening,
+///   neither eye nor mouth, wholly within half a nose length of the midline) is its rim's vertex
+///   farthest lateral plus down from the tip; otherwise the nostrils are the
+///   nose-area feature vertices farthest lateral plus down from the tip, at least `nostril_min_lateral` of the
 ///   nose's half width from the midline and at most `nostril_max_depth_behind_base` L behind the
 ///   subnasale; when that vertex lies farther from the
 ///   midline than the inner eye corners (or `nostril_max_lateral` L without them), i.e. on the
@@ -764,20 +765,18 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       add("subnasale", profile.nose_base, "nose", "");
     }
     const std::vector<std::size_t> nose_members = members_of(nose);
-    std::vector<std::size_t> features = features_of(nose_members);
-    // a modelled nostril is a hole: its rim has no curvature estimate but is the feature itself;
-    // an opening taken for an eye or the mouth is none
-    std::vector<char> on_border(n, 0);
-    for(const Face_opening& opening : classify_face_openings(m.border_loops, c, profile))
-      if(opening.area == no_area)
-        for(std::size_t v : opening.vertices) on_border[v] = 1;
-    // ... and the area separation may leave it out: take rims within the nose's reach
+    const std::vector<std::size_t> features = features_of(nose_members);
+    // a modelled nostril is a hole: an opening that is neither an eye nor the mouth and lies wholly
+    // within the nose's reach (not the rim of a face-only scan passing by). Its rim is the nostril
+    // itself, whatever the area separation and the curvature (none on a rim) say.
+    std::vector<char> on_nostril_rim(n, 0);
     const double reach = 0.5 * std::max(profile.nose_length, m.mean_edge);
     if(tip != none)
-      for(std::size_t i = 0; i < n; ++i)
-        if(on_border[i] && !std::isfinite(evaluation[i]) && std::abs(c[i].x() - profile.tip.x()) <= reach &&
-           c[i].y() >= profile.tip.y() - 2 * reach)
-          features.push_back(i);
+      for(const Face_opening& opening : classify_face_openings(m.border_loops, c, profile)) {
+        auto near_nose = [&](std::size_t v) { return std::abs(c[v].x() - profile.tip.x()) <= reach && c[v].y() >= profile.tip.y() - 2 * reach; };
+        if(opening.area == no_area && std::all_of(opening.vertices.begin(), opening.vertices.end(), near_nose))
+          for(std::size_t v : opening.vertices) on_nostril_rim[v] = 1;
+      }
     // the orbitonasal canon: the nose is as wide as the eyes' inner corners are apart (Farkas,
     // Hreczko, Kolar and Munro 1985 found it within a few mm), so the inner corners bound the alae
     std::vector<double> inner_corner_offsets;
@@ -788,6 +787,19 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       const double sign = side == std::string("right") ? 1 : -1;
       if(tip == none || profile.nose_base == none) {
         landmarks.missing.push_back({name, no_base});
+        continue;
+      }
+      std::size_t best = none;
+      double best_score = -std::numeric_limits<double>::infinity();
+      // a nostril hole on this side: its rim's vertex farthest lateral plus down. Its rim may reach a
+      // little above the tip's height or within the columella's reach (WaltHead's nostrils lie level
+      // with its tip, and a remesh leaves three-vertex holes), so the window below is not applied.
+      for(std::size_t i = 0; i < n; ++i)
+        if(on_nostril_rim[i] && sign * (c[i].x() - profile.tip.x()) > 0)
+          if(const double score = sign * (c[i].x() - profile.tip.x()) - (c[i].z() - profile.tip.z()); score > best_score)
+            best_score = score, best = i;
+      if(best != none) {
+        add(name, best, "nose", "");
         continue;
       }
       if(nose_members.size() < options.min_area_vertices) {
@@ -802,8 +814,6 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       // lateral-inferior: between the tip and a little below the base, on this side, and out of the
       // columella's reach (nostril_min_lateral), so that the upper lip below a low base is not taken
       const double length = std::max(profile.tip.z() - profile.base.z(), m.mean_edge);
-      std::size_t best = none;
-      double best_score = -std::numeric_limits<double>::infinity();
       for(std::size_t i : features) {
         const double dx = sign * (c[i].x() - profile.tip.x()), dz = c[i].z() - profile.tip.z();
         if(dx < options.nostril_min_lateral * max_lateral || c[i].z() > profile.tip.z() || c[i].z() < profile.base.z() - 0.5 * length ||
