@@ -252,10 +252,10 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   EXPECT_LT(spread_of(spread, "upper_lip_top_right"), 0.08);
   EXPECT_LT(spread_of(spread, "subnasale"), 0.09);
   EXPECT_LT(spread_of(spread, "columella"), 0.05);
-  // all 53: measured 5.29 % on average, 23 within 5 % (5.15 and 24 with the ear middles as the area's point
-  // nearest the midpoint; 5.67 and 23 with the nose base at the deepest valley; 10.8 before the stomion, the auricle's box, the nostrils'
-  // least lateral distance and the ear tops' apex; 7.5 before the upper vermilion's chord, 7.0 before
-  // the fissure above the fold, 6.5 before the lid points on the margin's edges, the ear middles on
+  // all 53: measured 5.29 % on average, 23 within 5 % (5.15 and 24 with the ear middles as the area's
+  // point nearest the midpoint; 5.67 and 23 with the nose base at the deepest valley; 10.8 before the
+  // stomion, the auricle's box, the nostrils' least lateral distance and the ear tops' apex; 7.5
+  // before the upper vermilion's chord, 7.0 before the fissure above the fold, 6.5 before the lid points on the margin's edges, the ear middles on
   // the surface and the lip profiles on the plane's cut, 6.24 before the outer corners' threshold
   // crossing); the right lids 5.7-9.2 (12.2-16.3 before the fissure above the fold,
   // 8.5-13.2 as the margin vertex nearest the plane, 7.6-10.4 before the crossing). The ear middles
@@ -348,11 +348,11 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   // with the hair, and its extent changes with the sampling; 14.9 / 5.0 as its vertex nearest it)
   for(const char* name : {"right_ear_middle", "left_ear_middle"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   // all 53: measured 3.69 % on average, 44 within 5 % (3.97 and 42 with the nostrils among the nose
-  // area's feature vertices; 4.15 and 41 with the ear middles as the area's point nearest the midpoint; 7.8 before the stomion, the auricle's box and the ear tops'
-  // apex; 6.0 before the upper vermilion's chord and the shape part as the ear area; 5.45 before the
-  // commissures beyond the rim, the nostrils' depth bound and the ridge's surface points; 4.9 before
-  // the lid and lip line points on the rim's edges, the ear middle on the surface and the lip
-  // profiles on the plane's cut), 41 within 5 %
+  // area's feature vertices; 4.15 and 41 with the ear middles as the area's point nearest the
+  // midpoint; 7.8 before the stomion, the auricle's box and the ear tops' apex; 6.0 before the upper
+  // vermilion's chord and the shape part as the ear area; 5.45 before the commissures beyond the
+  // rim, the nostrils' depth bound and the ridge's surface points; 4.9 before the lid and lip line
+  // points on the rim's edges, the ear middle on the surface and the lip profiles on the plane's cut)
   EXPECT_LT(mean_spread(spread), 0.045);
   // against the ground truth every resolution meets the median bar (measured 0.87, 1.37, 3.42 %;
   // the annotations are vertices, the lid and lip points surface points now)
