@@ -340,14 +340,26 @@ TEST(SecondaryControlPoints, SfmReference)
 // the midline: on an inscribed sphere the frontmost cut point lies at that height exactly, inside the
 // band, and at most a triangle's sagitta inside the sphere (circumradius^2 / 2R <= h^2 / 6R for
 // edges up to h); its vertex is a corner of the cut triangle. Above the sphere nothing is cut.
+// an icosphere of radius 2 in the identity frame, its longest edge and the sagitta bound
+struct Inscribed_sphere {
+  static constexpr double radius = 2;
+  Mesh mesh;
+  HF::internal::Secondary_mesh m;
+  double longest = 0, sagitta = 0;
+  Inscribed_sphere()
+  {
+    HF::study::make_icosphere(radius, 3, mesh);
+    m = HF::internal::make_secondary_mesh(mesh, mesh.points(), HF::Head_frame{});
+    longest = longest_edge(mesh);
+    sagitta = longest * longest / (6 * radius);
+  }
+};
+
 TEST(SecondaryControlPoints, FrontmostPointAtHeightLiesOnTheSphereAtThatHeight)
 {
-  Mesh sphere;
-  const double radius = 2;
-  HF::study::make_icosphere(radius, 3, sphere);
-  const HF::internal::Secondary_mesh m = HF::internal::make_secondary_mesh(sphere, sphere.points(), HF::Head_frame{});
-  const double longest = longest_edge(sphere);
-  const double sagitta = longest * longest / (6 * radius), band = 0.1;
+  const Inscribed_sphere sphere;
+  const auto& m = sphere.m;
+  const double radius = sphere.radius, longest = sphere.longest, sagitta = sphere.sagitta, band = 0.1;
   for(const double z : {-1.7, -0.9, 0.0, 0.35, 1.2, 1.9}) {
     const HF::internal::Surface_hit hit = HF::internal::frontmost_point_at_height(m, 0.0, band, z);
     ASSERT_NE(hit.vertex, HF::Face_profile::no_vertex) << z;
@@ -370,12 +382,9 @@ TEST(SecondaryControlPoints, FrontmostPointAtHeightLiesOnTheSphereAtThatHeight)
 // a triangle's sagitta inside the sphere; a line beside the sphere meets nothing.
 TEST(SecondaryControlPoints, OutermostPointOnLateralLineLiesOnTheSphereOnThatSide)
 {
-  Mesh sphere;
-  const double radius = 2;
-  HF::study::make_icosphere(radius, 3, sphere);
-  const HF::internal::Secondary_mesh m = HF::internal::make_secondary_mesh(sphere, sphere.points(), HF::Head_frame{});
-  const double longest = longest_edge(sphere);
-  const double sagitta = longest * longest / (6 * radius);
+  const Inscribed_sphere sphere;
+  const auto& m = sphere.m;
+  const double radius = sphere.radius, longest = sphere.longest, sagitta = sphere.sagitta;
   for(const double sign : {1.0, -1.0})
     for(const auto& [y, z] : {std::pair{0.0, 0.0}, std::pair{0.7, -0.4}, std::pair{-1.1, 1.3}, std::pair{1.5, 0.9}}) {
       const HF::internal::Surface_hit hit = HF::internal::outermost_point_on_lateral_line(m, sign, y, z);
