@@ -769,14 +769,13 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     // a modelled nostril is a hole: an opening that is neither an eye nor the mouth and lies wholly
     // within the nose's reach (not the rim of a face-only scan passing by). Its rim is the nostril
     // itself, whatever the area separation and the curvature (none on a rim) say.
-    std::vector<char> on_nostril_rim(n, 0);
+    std::vector<std::size_t> nostril_rims;
     const double reach = 0.5 * std::max(profile.nose_length, m.mean_edge);
+    auto near_nose = [&](std::size_t v) { return std::abs(c[v].x() - profile.tip.x()) <= reach && c[v].y() >= profile.tip.y() - 2 * reach; };
     if(tip != none)
-      for(const Face_opening& opening : classify_face_openings(m.border_loops, c, profile)) {
-        auto near_nose = [&](std::size_t v) { return std::abs(c[v].x() - profile.tip.x()) <= reach && c[v].y() >= profile.tip.y() - 2 * reach; };
+      for(const Face_opening& opening : classify_face_openings(m.border_loops, c, profile))
         if(opening.area == no_area && std::all_of(opening.vertices.begin(), opening.vertices.end(), near_nose))
-          for(std::size_t v : opening.vertices) on_nostril_rim[v] = 1;
-      }
+          nostril_rims.insert(nostril_rims.end(), opening.vertices.begin(), opening.vertices.end());
     // the orbitonasal canon: the nose is as wide as the eyes' inner corners are apart (Farkas,
     // Hreczko, Kolar and Munro 1985 found it within a few mm), so the inner corners bound the alae
     std::vector<double> inner_corner_offsets;
@@ -789,15 +788,15 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
         landmarks.missing.push_back({name, no_base});
         continue;
       }
+      auto lateral_plus_down = [&](std::size_t i) { return sign * (c[i].x() - profile.tip.x()) - (c[i].z() - profile.tip.z()); };
       std::size_t best = none;
       double best_score = -std::numeric_limits<double>::infinity();
       // a nostril hole on this side: its rim's vertex farthest lateral plus down. Its rim may reach a
       // little above the tip's height or within the columella's reach (WaltHead's nostrils lie level
       // with its tip, and a remesh leaves three-vertex holes), so the window below is not applied.
-      for(std::size_t i = 0; i < n; ++i)
-        if(on_nostril_rim[i] && sign * (c[i].x() - profile.tip.x()) > 0)
-          if(const double score = sign * (c[i].x() - profile.tip.x()) - (c[i].z() - profile.tip.z()); score > best_score)
-            best_score = score, best = i;
+      for(std::size_t i : nostril_rims)
+        if(sign * (c[i].x() - profile.tip.x()) > 0)
+          if(const double score = lateral_plus_down(i); score > best_score) best_score = score, best = i;
       if(best != none) {
         add(name, best, "nose", "");
         continue;
@@ -815,11 +814,11 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       // columella's reach (nostril_min_lateral), so that the upper lip below a low base is not taken
       const double length = std::max(profile.tip.z() - profile.base.z(), m.mean_edge);
       for(std::size_t i : features) {
-        const double dx = sign * (c[i].x() - profile.tip.x()), dz = c[i].z() - profile.tip.z();
+        const double dx = sign * (c[i].x() - profile.tip.x());
         if(dx < options.nostril_min_lateral * max_lateral || c[i].z() > profile.tip.z() || c[i].z() < profile.base.z() - 0.5 * length ||
            c[i].y() < profile.base.y() - options.nostril_max_depth_behind_base * profile.nose_length)
           continue;
-        if(const double score = dx - dz; score > best_score) best_score = score, best = i;
+        if(const double score = lateral_plus_down(i); score > best_score) best_score = score, best = i;
       }
       // well beyond the nose's half width the feature vertex is on the cheek: the alar base is then
       // the lateral end of the concave crease around the ala between the tip and subnasale heights
