@@ -9,6 +9,7 @@
 
 #include <CGAL_Head_features/Estimator_registry.h>
 #include <CGAL_Head_features/io/mesh_io.h>
+#include "mesh_template_instances.h"
 #include <CGAL_Head_features/io/scalar_export.h>
 #include <CGAL_Head_features/property_names.h>
 #include <CGAL_Head_features/selection.h>

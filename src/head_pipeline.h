@@ -5,9 +5,7 @@
 // The automatic head pipeline on the concrete mesh type: frame, important areas (seed recipe),
 // area separation, control points, and the files of `head_features auto` / `areas`.
 
-#include <CGAL_Head_features/Estimator_registry.h>
-#include <CGAL_Head_features/head/head.h>
-#include <CGAL_Head_features/io/mesh_io.h>
+#include "mesh_template_instances.h"
 
 #include <filesystem>
 #include <optional>
