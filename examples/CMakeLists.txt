@@ -7,6 +7,13 @@ foreach(source ${HF_EXAMPLE_SOURCES})
   target_link_libraries(${name} PRIVATE CGAL_Head_features_tools)
   target_compile_options(${name} PRIVATE ${HF_WARNINGS})
   target_compile_definitions(${name} PRIVATE HF_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/.samples")
+  # An example that reads a head links the tools library's instances of the reader and the head
+  # finders (src/mesh_template_instances.h) instead of compiling them again; its source shows only
+  # the header library.
+  file(STRINGS ${source} reads_mesh REGEX "read_triangle_mesh")
+  if(reads_mesh)
+    target_compile_options(${name} PRIVATE -include ${PROJECT_SOURCE_DIR}/src/mesh_template_instances.h)
+  endif()
   if(HF_BUILD_TESTS)
     add_test(NAME example.${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(example.${name} PROPERTIES TIMEOUT 600)
