@@ -30,12 +30,15 @@ target_compile_features(CGAL_Head_features INTERFACE cxx_std_17)
 set(HF_WARNINGS -Wall -Wextra -Wpedantic)
 
 # ---- tools: CLI, registry, rendering (non-template code) ----
+# before the examples: each example is also a test, and add_test() before enable_testing() is dropped
+if(HF_BUILD_TESTS)
+  enable_testing()
+endif()
 add_subdirectory(src)
 if(HF_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 if(HF_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(test)
 endif()
 
