@@ -250,9 +250,12 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   // sampling and the right point took one or the other, 15.8 % apart
   for(const char* name : {"upper_lip_top_mid", "upper_lip_top_left"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   EXPECT_LT(spread_of(spread, "upper_lip_top_right"), 0.08);
-  EXPECT_LT(spread_of(spread, "subnasale"), 0.09);
+  // the subnasale seen from in front and below, between the profile's vertices: 2.2 % (6.3 as the
+  // height-binned profile's corner, Face_profile::nose_base)
+  EXPECT_LT(spread_of(spread, "subnasale"), 0.05);
   EXPECT_LT(spread_of(spread, "columella"), 0.05);
-  // all 53: measured 5.29 % on average, 23 within 5 % (5.15 and 24 with the ear middles as the area's
+  // all 53: measured 5.21 % on average, 24 within 5 % (5.29 and 23 with the subnasale as the height-binned
+  // profile's corner; 5.15 and 24 with the ear middles as the area's
   // point nearest the midpoint; 5.67 and 23 with the nose base at the deepest valley; 10.8 before the
   // stomion, the auricle's box, the nostrils' least lateral distance and the ear tops' apex; 7.5
   // before the upper vermilion's chord, 7.0 before the fissure above the fold, 6.5 before the lid points on the margin's edges, the ear middles on
@@ -347,7 +350,11 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   // right 4.7 %, left 4.5 (16.6 / 2.4 as the ear area's point nearest the midpoint: the area merges
   // with the hair, and its extent changes with the sampling; 14.9 / 5.0 as its vertex nearest it)
   for(const char* name : {"right_ear_middle", "left_ear_middle"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
-  // all 53: measured 3.69 % on average, 44 within 5 % (3.97 and 42 with the nostrils among the nose
+  // the subnasale seen from in front and below: 4.9 % (9.1 as the height-binned profile's corner, which
+  // the level columella hid: the lip's deepest point)
+  EXPECT_LT(spread_of(spread, "subnasale"), 0.07);
+  // all 53: measured 3.61 % on average, 45 within 5 % (3.69 and 44 with the subnasale as the
+  // height-binned profile's corner; 3.97 and 42 with the nostrils among the nose
   // area's feature vertices; 4.15 and 41 with the ear middles as the area's point nearest the
   // midpoint; 7.8 before the stomion, the auricle's box and the ear tops' apex; 6.0 before the upper
   // vermilion's chord and the shape part as the ear area; 5.45 before the commissures beyond the

@@ -398,3 +398,36 @@ TEST(SecondaryControlPoints, OutermostPointOnLateralLineLiesOnTheSphereOnThatSid
     }
   EXPECT_EQ(HF::internal::outermost_point_on_lateral_line(m, 1.0, 0.0, radius + 0.1).vertex, HF::Face_profile::no_vertex);
 }
+
+// A midline profile with a level columella: its underside runs back from the tip at z = -0.2 and
+// meets an upright upper lip at y = 0.4, sampled every 0.05 with the corner 0.03 from the nearest
+// sample on either side. Seen from in front and below, the corner is the point deepest behind the
+// hull; it is found on the polyline between those two samples, so within their chord's distance
+// from the true corner (0.03 / sqrt(2)), well inside one spacing. A straight receding slope has no
+// corner, and the given nose base stands.
+TEST(SecondaryControlPoints, SubnasaleIsTheCornerUnderALevelColumella)
+{
+  const double spacing = 0.05, offset = 0.03, band = 0.02;
+  std::vector<Eigen::Vector3d> canonical{{0, 1.0, 0}};  // the tip
+  for(double y = 0.4 + offset; y < 1.0; y += spacing) canonical.emplace_back(0, y, -0.2);
+  for(double z = -0.2 - offset; z > -0.8; z -= spacing) canonical.emplace_back(0, 0.4, z);
+  canonical.emplace_back(0, -0.5, -0.4);  // the back of the head at the lip's height, behind the window
+  HF::Face_profile profile;
+  profile.nose_tip = 0;
+  profile.tip = canonical[0];
+  profile.nose_length = 1;
+  profile.nose_base = canonical.size() - 2;  // the lip's lowest sample, as a height-binned profile may give
+  profile.base = Eigen::Vector3d(0, 0.4, -0.5);
+  const HF::internal::Surface_hit corner = HF::internal::subnasale_seen_from_below(canonical, profile, band);
+  ASSERT_NE(corner.vertex, HF::Face_profile::no_vertex);
+  EXPECT_LE((corner.point - Eigen::Vector3d(0, 0.4, -0.2)).norm(), offset / std::sqrt(2.0) + 1e-12);
+  EXPECT_LE((canonical[corner.vertex] - Eigen::Vector3d(0, 0.4, -0.2)).norm(), std::hypot(offset, 0.0) + 1e-12);
+
+  std::vector<Eigen::Vector3d> slope{{0, 1.0, 0}};
+  for(double z = -spacing; z > -0.8; z -= spacing) slope.emplace_back(0, 1.0 + 0.3 * z, z);
+  profile.nose_base = slope.size() / 2;
+  profile.base = slope[profile.nose_base];
+  const HF::internal::Surface_hit none = HF::internal::subnasale_seen_from_below(slope, profile, band);
+  EXPECT_EQ(none.vertex, profile.nose_base);
+  EXPECT_EQ(none.point, profile.base);
+}

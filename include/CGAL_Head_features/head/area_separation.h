@@ -182,35 +182,48 @@ inline Front_profile above_highest_gap(Front_profile p)
   return p;
 }
 
-// the deepest point of a profile behind its front hull, the upper convex hull of its points in the
-// (height, forward) plane: the bottom of a valley between two ridges, or the corner where a steep
-// receding slope meets a flatter one, which a valley needs a rise beyond it to show
-inline std::size_t deepest_behind_front_hull(const Front_profile& p, const std::vector<Eigen::Vector3d>& canonical)
-{
-  std::vector<Eigen::Vector2d> points;  // (height, front), in increasing height as the bins are
+// a profile's filled bins as (height, front) points, in increasing height, with their vertices and
+// their depths behind the front hull, the upper convex hull of the points (0 on the hull)
+struct Profile_hull_depths {
+  std::vector<Eigen::Vector2d> points;
   std::vector<std::size_t> vertex;
+  std::vector<double> depth;
+};
+
+inline Profile_hull_depths depths_behind_front_hull(const Front_profile& p, const std::vector<Eigen::Vector3d>& canonical)
+{
+  Profile_hull_depths d;
   for(std::size_t b = 0; b < p.front.size(); ++b)
-    if(p.vertex[b] != Face_profile::no_vertex) points.emplace_back(canonical[p.vertex[b]].z(), p.front[b]), vertex.push_back(p.vertex[b]);
+    if(p.vertex[b] != Face_profile::no_vertex) d.points.emplace_back(canonical[p.vertex[b]].z(), p.front[b]), d.vertex.push_back(p.vertex[b]);
   std::vector<std::size_t> hull;
-  for(std::size_t k = 0; k < points.size(); ++k) {
+  for(std::size_t k = 0; k < d.points.size(); ++k) {
     // drop the last hull point while it is not strictly in front of the chord from the one before it to this one
     while(hull.size() >= 2) {
-      const Eigen::Vector2d a = points[hull[hull.size() - 2]], b = points[hull.back()], c = points[k];
+      const Eigen::Vector2d a = d.points[hull[hull.size() - 2]], b = d.points[hull.back()], c = d.points[k];
       if((b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x()) >= 0) hull.pop_back();
       else break;
     }
     hull.push_back(k);
   }
-  double best = 0;
-  std::size_t deepest = Face_profile::no_vertex;
+  d.depth.assign(d.points.size(), 0);
   for(std::size_t h = 0; h + 1 < hull.size(); ++h) {
-    const Eigen::Vector2d a = points[hull[h]], b = points[hull[h + 1]];
+    const Eigen::Vector2d a = d.points[hull[h]], b = d.points[hull[h + 1]];
     for(std::size_t k = hull[h] + 1; k < hull[h + 1]; ++k) {
-      const double t = b.x() > a.x() ? (points[k].x() - a.x()) / (b.x() - a.x()) : 0;
-      if(const double depth = a.y() + t * (b.y() - a.y()) - points[k].y(); depth > best) best = depth, deepest = vertex[k];
+      const double t = b.x() > a.x() ? (d.points[k].x() - a.x()) / (b.x() - a.x()) : 0;
+      d.depth[k] = a.y() + t * (b.y() - a.y()) - d.points[k].y();
     }
   }
-  return deepest;
+  return d;
+}
+
+// the deepest point of a profile behind its front hull: the bottom of a valley between two ridges,
+// or the corner where a steep receding slope meets a flatter one, which a valley needs a rise
+// beyond it to show
+inline std::size_t deepest_behind_front_hull(const Front_profile& p, const std::vector<Eigen::Vector3d>& canonical)
+{
+  const Profile_hull_depths d = depths_behind_front_hull(p, canonical);
+  const auto deepest = std::max_element(d.depth.begin(), d.depth.end());
+  return deepest == d.depth.end() || !(*deepest > 0) ? Face_profile::no_vertex : d.vertex[std::size_t(deepest - d.depth.begin())];
 }
 
 // the mean edge length of the mesh in canonical coordinates (0 without edges)

@@ -393,6 +393,49 @@ inline Margins find_margins(const Secondary_mesh& m, std::size_t a, std::size_t 
   return margins;
 }
 
+/// the subnasale: the corner where the columella meets the upper lip, as the midline profile's point
+/// deepest behind its front hull seen from in front and below (45 degrees down). Where the
+/// columella's underside runs level, a profile binned by height sees only its front and hides the
+/// corner (`Face_profile::nose_base` is then the lip's deepest point); from below, the underside
+/// and the upper lip both face the viewer. The window reaches from 0.35 nose lengths below the nose
+/// base to the tip, in front of a plane 0.25 nose lengths behind the base. The corner lies between
+/// profile vertices, at the apex of the parabola through the deepest one's depth and its
+/// neighbours'; `profile.nose_base` itself where that profile has no corner.
+inline Surface_hit subnasale_seen_from_below(const std::vector<Eigen::Vector3d>& canonical, const Face_profile& profile, double band)
+{
+  const double L = profile.nose_length;
+  const Eigen::Vector3d view = Eigen::Vector3d(0, 1, -1).normalized(), across = Eigen::Vector3d(0, 1, 1).normalized();
+  std::vector<Eigen::Vector3d> seen(canonical.size(), Eigen::Vector3d::Zero());
+  std::vector<std::size_t> window;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for(std::size_t i = 0; i < canonical.size(); ++i) {
+    const Eigen::Vector3d& c = canonical[i];
+    if(std::abs(c.x() - profile.tip.x()) > band || c.z() > profile.tip.z() || c.z() < profile.base.z() - 0.35 * L ||
+       c.y() < profile.base.y() - 0.25 * L)
+      continue;
+    seen[i] = Eigen::Vector3d(c.x(), c.dot(view), c.dot(across));
+    lo = std::min(lo, seen[i].z()), hi = std::max(hi, seen[i].z());
+    window.push_back(i);
+  }
+  Surface_hit hit{profile.base, profile.nose_base};
+  if(window.size() < 3) return hit;
+  const Profile_hull_depths d = depths_behind_front_hull(front_profile(seen, window, lo, std::nextafter(hi, HUGE_VAL), band), seen);
+  const std::size_t k = std::size_t(std::max_element(d.depth.begin(), d.depth.end()) - d.depth.begin());
+  // depths at rounding level are a straight profile's, not a corner
+  if(k == d.depth.size() || !(d.depth[k] > 1e-9 * L)) return hit;
+  hit = {canonical[d.vertex[k]], d.vertex[k]};
+  if(k == 0 || k + 1 == d.depth.size()) return hit;
+  // the parabola's apex in the across coordinate, between the two neighbours
+  const double u0 = d.points[k - 1].x(), u1 = d.points[k].x(), u2 = d.points[k + 1].x();
+  const double s0 = (d.depth[k] - d.depth[k - 1]) / (u1 - u0), s1 = (d.depth[k + 1] - d.depth[k]) / (u2 - u1);
+  if(!(s0 - s1 > 0)) return hit;
+  const double apex = std::clamp(0.5 * (u0 + u1) + s0 * (u2 - u0) / (2 * (s0 - s1)), u0, u2);
+  const std::size_t other = apex < u1 ? k - 1 : k + 1;
+  const double f = (apex - u1) / (d.points[other].x() - u1);
+  hit.point = (1 - f) * canonical[d.vertex[k]] + f * canonical[d.vertex[other]];
+  return hit;
+}
+
 /// the deepest dip of a front profile that starts at a lip line (the most forward vertex per height
 /// bin from there, `no_vertex` where empty; `deepest_valley_bin()`) behind the lip. On a closed mouth
 /// (`from_groove`) the first filled bin is the groove between the lips, and a dip whose side toward
@@ -762,7 +805,7 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
         if(std::abs(c[i].x() - profile.tip.x()) <= band && std::abs(c[i].z() - z) <= half && (columella == none || c[i].y() > c[columella].y()))
           columella = i;
       add("columella", columella, "nose", "no midline vertex half way between the nose tip and base");
-      add("subnasale", profile.nose_base, "nose", "");
+      add_surface_point("subnasale", internal::subnasale_seen_from_below(c, profile, band), "nose", "");
     }
     const std::vector<std::size_t> nose_members = members_of(nose);
     const std::vector<std::size_t> features = features_of(nose_members);
