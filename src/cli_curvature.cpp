@@ -5,11 +5,11 @@
 #include "cli_commands.h"
 #include "cli_common.h"
 #include "colour_maps.h"
+#include "mesh_template_instances.h"
 #include "parameter_parsing.h"
 
 #include <CGAL_Head_features/Estimator_registry.h>
 #include <CGAL_Head_features/io/mesh_io.h>
-#include "mesh_template_instances.h"
 #include <CGAL_Head_features/io/scalar_export.h>
 #include <CGAL_Head_features/property_names.h>
 #include <CGAL_Head_features/selection.h>

@@ -3,8 +3,9 @@
 
 #include <CGAL_Head_features/Estimator_registry.h>
 #include <CGAL_Head_features/io/mesh_io.h>
-#include "mesh_template_instances.h"
 #include <CGAL_Head_features/study/analytic_surfaces.h>
+
+#include "mesh_template_instances.h"
 
 #include <gtest/gtest.h>
 

@@ -5,9 +5,10 @@
 #include <CGAL_Head_features/curvature/meyer_curvatures.h>
 #include <CGAL_Head_features/head/head_frame.h>
 #include <CGAL_Head_features/io/mesh_io.h>
-#include "mesh_template_instances.h"
 #include <CGAL_Head_features/selection/vertex_regions.h>
 #include <CGAL_Head_features/study/analytic_surfaces.h>
+
+#include "mesh_template_instances.h"
 
 #include <CGAL/subdivision_method_3.h>
 

@@ -1,10 +1,10 @@
 // Reading meshes (validation, repair counts, vertex order), exporting scalars (PLY, CSV) and
 // atomic output. Every bad or repairable input is written by the test itself into a temp dir.
 #include <CGAL_Head_features/io/mesh_io.h>
-#include "mesh_template_instances.h"
 #include <CGAL_Head_features/io/scalar_export.h>
 
 #include "atomic_output.h"
+#include "mesh_template_instances.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>

@@ -4,9 +4,10 @@
 //   benchmark_estimators [--benchmark_filter=...] [--side=N]   (N x N vertices, default 1024)
 #include <CGAL_Head_features/Estimator_registry.h>
 #include <CGAL_Head_features/io/mesh_io.h>
-#include "mesh_template_instances.h"
 #include <CGAL_Head_features/selection.h>
 #include <CGAL_Head_features/study/analytic_surfaces.h>
+
+#include "mesh_template_instances.h"
 
 #include <CGAL/IO/OFF.h>
 
