@@ -353,7 +353,10 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   // the subnasale seen from in front and below: 4.9 % (9.1 as the height-binned profile's corner, which
   // the level columella hid: the lip's deepest point)
   EXPECT_LT(spread_of(spread, "subnasale"), 0.07);
-  // all 53: measured 3.61 % on average, 45 within 5 % (3.69 and 44 with the subnasale as the
+  // the columella half way down to that subnasale: 3.8 % (6.2 half way to the nose base)
+  EXPECT_LT(spread_of(spread, "columella"), 0.055);
+  // all 53: measured 3.56 % on average, 46 within 5 % (3.61 and 45 with the columella half way to the
+  // nose base; 3.69 and 44 with the subnasale as the
   // height-binned profile's corner; 3.97 and 42 with the nostrils among the nose
   // area's feature vertices; 4.15 and 41 with the ear middles as the area's point nearest the
   // midpoint; 7.8 before the stomion, the auricle's box and the ear tops' apex; 6.0 before the upper

@@ -799,13 +799,15 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     } else {
       // the nose's underside can run almost level there, where a cut at one height is ill-conditioned
       // (WaltHead's goes 4 mm back over 0.3 mm of height): the frontmost vertex within half an edge of it
+      // Half way down to the subnasale rather than to the nose base, which a level underside hides.
+      const internal::Surface_hit subnasale = internal::subnasale_seen_from_below(c, profile, band);
       std::size_t columella = none;
-      const double z = 0.5 * (profile.tip.z() + profile.base.z()), half = std::max(0.5 * m.mean_edge, 0.005 * frame.scale);
+      const double z = 0.5 * (profile.tip.z() + subnasale.point.z()), half = std::max(0.5 * m.mean_edge, 0.005 * frame.scale);
       for(std::size_t i = 0; i < n; ++i)
         if(std::abs(c[i].x() - profile.tip.x()) <= band && std::abs(c[i].z() - z) <= half && (columella == none || c[i].y() > c[columella].y()))
           columella = i;
-      add("columella", columella, "nose", "no midline vertex half way between the nose tip and base");
-      add_surface_point("subnasale", internal::subnasale_seen_from_below(c, profile, band), "nose", "");
+      add("columella", columella, "nose", "no midline vertex half way between the nose tip and the subnasale");
+      add_surface_point("subnasale", subnasale, "nose", "");
     }
     const std::vector<std::size_t> nose_members = members_of(nose);
     const std::vector<std::size_t> features = features_of(nose_members);
