@@ -797,9 +797,9 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       landmarks.missing.push_back({"columella", no_base});
       landmarks.missing.push_back({"subnasale", no_base});
     } else {
-      // the nose's underside can run almost level there, where a cut at one height is ill-conditioned
+      // the columella half way down to the subnasale (not to the nose base, which a level underside
+      // hides). The underside can run almost level there, where a cut at one height is ill-conditioned
       // (WaltHead's goes 4 mm back over 0.3 mm of height): the frontmost vertex within half an edge of it
-      // Half way down to the subnasale rather than to the nose base, which a level underside hides.
       const internal::Surface_hit subnasale = internal::subnasale_seen_from_below(c, profile, band);
       std::size_t columella = none;
       const double z = 0.5 * (profile.tip.z() + subnasale.point.z()), half = std::max(0.5 * m.mean_edge, 0.005 * frame.scale);
