@@ -421,7 +421,7 @@ TEST(SecondaryControlPoints, SubnasaleIsTheCornerUnderALevelColumella)
   const HF::internal::Surface_hit corner = HF::internal::subnasale_seen_from_below(canonical, profile, band);
   ASSERT_NE(corner.vertex, HF::Face_profile::no_vertex);
   EXPECT_LE((corner.point - Eigen::Vector3d(0, 0.4, -0.2)).norm(), offset / std::sqrt(2.0) + 1e-12);
-  EXPECT_LE((canonical[corner.vertex] - Eigen::Vector3d(0, 0.4, -0.2)).norm(), std::hypot(offset, 0.0) + 1e-12);
+  EXPECT_LE((canonical[corner.vertex] - Eigen::Vector3d(0, 0.4, -0.2)).norm(), offset + 1e-12);
 
   std::vector<Eigen::Vector3d> slope{{0, 1.0, 0}};
   for(double z = -spacing; z > -0.8; z -= spacing) slope.emplace_back(0, 1.0 + 0.3 * z, z);
