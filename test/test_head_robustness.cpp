@@ -254,7 +254,11 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   // height-binned profile's corner, Face_profile::nose_base)
   EXPECT_LT(spread_of(spread, "subnasale"), 0.05);
   EXPECT_LT(spread_of(spread, "columella"), 0.05);
-  // all 53: measured 5.21 % on average, 24 within 5 % (5.29 and 23 with the subnasale as the height-binned
+  // the lower back points on the auricle's outline at half its peak protrusion: 2.7 / 3.4 % (5.0 / 6.0
+  // as the ear feature vertex farthest back)
+  for(const char* name : {"right_ear_lower_back", "left_ear_lower_back"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
+  // all 53: measured 5.12 % on average, 26 within 5 % (5.21 and 24 with the lower back points as feature
+  // vertices; 5.29 and 23 with the subnasale as the height-binned
   // profile's corner; 5.15 and 24 with the ear middles as the area's
   // point nearest the midpoint; 5.67 and 23 with the nose base at the deepest valley; 10.8 before the
   // stomion, the auricle's box, the nostrils' least lateral distance and the ear tops' apex; 7.5
@@ -355,7 +359,11 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   EXPECT_LT(spread_of(spread, "subnasale"), 0.07);
   // the columella half way down to that subnasale: 3.8 % (6.2 half way to the nose base)
   EXPECT_LT(spread_of(spread, "columella"), 0.055);
-  // all 53: measured 3.56 % on average, 46 within 5 % (3.61 and 45 with the columella half way to the
+  // the lower back points on the auricle's outline at half its peak protrusion: 5.6 / 2.4 % (13.9 / 14.1
+  // as the ear feature vertex farthest back, which jumped between the rim and the sulcus behind it)
+  for(const char* name : {"right_ear_lower_back", "left_ear_lower_back"}) EXPECT_LT(spread_of(spread, name), 0.08) << name;
+  // all 53: measured 3.18 % on average, 47 within 5 % (3.56 and 46 with the lower back points as feature
+  // vertices; 3.61 and 45 with the columella half way to the
   // nose base; 3.69 and 44 with the subnasale as the
   // height-binned profile's corner; 3.97 and 42 with the nostrils among the nose
   // area's feature vertices; 4.15 and 41 with the ear middles as the area's point nearest the
@@ -363,7 +371,7 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   // vermilion's chord and the shape part as the ear area; 5.45 before the commissures beyond the
   // rim, the nostrils' depth bound and the ridge's surface points; 4.9 before the lid and lip line
   // points on the rim's edges, the ear middle on the surface and the lip profiles on the plane's cut)
-  EXPECT_LT(mean_spread(spread), 0.045);
+  EXPECT_LT(mean_spread(spread), 0.04);
   // against the ground truth every resolution meets the median bar (measured 0.87, 1.37, 3.42 %;
   // the annotations are vertices, the lid and lip points surface points now)
   if(hf_test::ground_truth_present("WaltHead")) {

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <utility>
 
 namespace HF = CGAL_Head_features;
@@ -430,4 +432,34 @@ TEST(SecondaryControlPoints, SubnasaleIsTheCornerUnderALevelColumella)
   const HF::internal::Surface_hit none = HF::internal::subnasale_seen_from_below(slope, profile, band);
   EXPECT_EQ(none.vertex, profile.nose_base);
   EXPECT_EQ(none.point, profile.base);
+}
+
+// The ear's lower back is the backmost point of a region clipped by a slab of heights and a level:
+// on an inscribed sphere with level x - x0 (linear, so the clipping is exact), that point lies in the
+// slab and at x >= x0, no farther back than the sphere there, and at least as far back as the
+// inner sphere of radius R - sagitta, which the polyhedron contains, along the line through the
+// region's point nearest the centre. A region of no vertex has no point.
+TEST(SecondaryControlPoints, BackmostPointInSlabLiesOnTheClippedSphere)
+{
+  const Inscribed_sphere sphere;
+  const auto& m = sphere.m;
+  const double radius = sphere.radius, inner = radius - sphere.sagitta;
+  const std::size_t n = m.canonical.size();
+  const std::vector<char> everywhere(n, 1);
+  for(const auto& [x0, z_low, z_high] : {std::tuple{-3.0, -0.4, 0.3}, std::tuple{0.5, 0.8, 1.2}, std::tuple{0.9, -1.5, -0.6}}) {
+    std::vector<double> level(n);
+    for(std::size_t i = 0; i < n; ++i) level[i] = m.canonical[i].x() - x0;
+    const HF::internal::Surface_hit hit = HF::internal::backmost_point_in_slab(m, everywhere, level, z_low, z_high);
+    ASSERT_NE(hit.vertex, HF::Face_profile::no_vertex) << x0;
+    EXPECT_GE(hit.point.z(), z_low - 1e-12);
+    EXPECT_LE(hit.point.z(), z_high + 1e-12);
+    EXPECT_GE(hit.point.x(), x0 - 1e-12);
+    const double x_nearest = std::max(x0, 0.0), z_nearest = std::clamp(0.0, z_low, z_high);
+    const double r2 = x_nearest * x_nearest + z_nearest * z_nearest;
+    EXPECT_GE(hit.point.y(), -std::sqrt(radius * radius - r2) - 1e-12) << x0;
+    EXPECT_LE(hit.point.y(), -std::sqrt(inner * inner - r2) + 1e-12) << x0;
+    EXPECT_LE((m.canonical[hit.vertex] - hit.point).norm(), sphere.longest);
+  }
+  const std::vector<double> level(n, 1.0);
+  EXPECT_EQ(HF::internal::backmost_point_in_slab(m, std::vector<char>(n, 0), level, -1, 1).vertex, HF::Face_profile::no_vertex);
 }

@@ -59,6 +59,9 @@ struct Ear_point_options {
 struct Ear_points {
   std::size_t top = Face_profile::no_vertex, bottom = Face_profile::no_vertex;
   std::vector<std::size_t> part;  ///< the vertices standing out of the envelope, top to bottom included
+  /// per vertex index, how far it stands out of the skull envelope seen along x, in nose lengths
+  /// (the envelope extrapolated outside the ear band; empty when none was fitted)
+  std::vector<double> protrusion;
   double peak_protrusion = 0;     ///< in nose lengths
   std::string problem;            ///< why no ear was found (empty when found)
   bool found() const { return problem.empty(); }
@@ -192,7 +195,11 @@ inline Ear_points ear_points_from_canonical(const std::vector<Eigen::Vector3d>& 
     const double sigma = 1.4826 * absolute[absolute.size() / 2];
     for(std::size_t k = 0; k < cells.size(); ++k) use[k] = residual[k] <= std::max(2 * sigma, 0.5 * options.min_protrusion);
   }
-  auto envelope = [&](double y, double z) { return L * quadratic_terms((y - yc) / L, (z - zc) / L).dot(coefficients); };
+  ear.protrusion.resize(canonical.size());
+  for(std::size_t i = 0; i < canonical.size(); ++i) {
+    const Eigen::Vector3d& c = canonical[i];
+    ear.protrusion[i] = sign * (c.x() - midline) / L - quadratic_terms((c.y() - yc) / L, (c.z() - zc) / L).dot(coefficients);
+  }
 
   // the parts standing out: 4-connected cells beyond the envelope by min_protrusion
   std::vector<double> out(map.depth.size(), empty);
@@ -267,7 +274,7 @@ inline Ear_points ear_points_from_canonical(const std::vector<Eigen::Vector3d>& 
     int iy, iz;
     if(!cell_of(c, iy, iz) || label[std::size_t(iz) * std::size_t(map.ny) + std::size_t(iy)] != chosen) continue;
     // a vertex of the part's cells belongs to the auricle when it stands out itself (not the skull beneath it)
-    if(sign * (c.x() - midline) - envelope(c.y(), c.z()) < options.min_protrusion * L) continue;
+    if(ear.protrusion[i] < options.min_protrusion) continue;
     ear.part.push_back(i);
   }
   if(ear.part.empty()) {

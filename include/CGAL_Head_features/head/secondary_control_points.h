@@ -53,6 +53,10 @@ struct Secondary_control_point_options {
   /// the ear rim points v3, v4 lie within this fraction of the ear height from the top / bottom
   /// (seed 000 §3.4: "in the first quarter of the distance").
   double ear_rim_fraction = 0.25;
+  /// the lower back point lies on the auricle's outline, where the ear area stands out of the skull
+  /// envelope (`Ear_points::protrusion`) by this share of its largest protrusion, and at least by
+  /// `ear_shape.min_protrusion`.
+  double ear_outline_share = 0.5;
   /// an area with fewer vertices than this is treated as not found (as in `Control_point_options`).
   std::size_t min_area_vertices = 10;
   /// without inner eye corners (whose distance from the midline bounds the ala by the orbitonasal canon), a
@@ -217,6 +221,46 @@ inline Surface_hit outermost_point_on_lateral_line(const Secondary_mesh& m, doub
     if(hit.vertex != Face_profile::no_vertex && sign * p.x() <= sign * hit.point.x()) continue;
     hit.point = p;
     hit.vertex = nearest_corner(m, t, p);
+  }
+  return hit;
+}
+
+/// the backmost (smallest canonical y) surface point between the heights `z_low` and `z_high` where
+/// `level` >= 0, over the triangles with a corner in `region` (per vertex index): each such triangle
+/// clipped by the three constraints, with `level` linear over it, and the backmost corner of what is
+/// left. A point between vertices, so that it moves continuously with the sampling.
+inline Surface_hit backmost_point_in_slab(const Secondary_mesh& m, const std::vector<char>& region, const std::vector<double>& level,
+                                          double z_low, double z_high)
+{
+  struct Corner {
+    Eigen::Vector3d point;
+    double level;
+  };
+  std::vector<Corner> polygon, clipped;
+  // Sutherland-Hodgman against one linear constraint value(corner) >= 0
+  auto keep_where = [&](auto value) {
+    clipped.clear();
+    for(std::size_t k = 0; k < polygon.size(); ++k) {
+      const Corner &a = polygon[k], &b = polygon[(k + 1) % polygon.size()];
+      const double va = value(a), vb = value(b);
+      if(va >= 0) clipped.push_back(a);
+      if((va >= 0) != (vb >= 0)) {
+        const double s = va / (va - vb);
+        clipped.push_back({a.point + s * (b.point - a.point), a.level + s * (b.level - a.level)});
+      }
+    }
+    polygon.swap(clipped);
+  };
+  Surface_hit hit;
+  for(const auto& t : m.triangles) {
+    if(!region[t[0]] && !region[t[1]] && !region[t[2]]) continue;
+    polygon.clear();
+    for(std::size_t corner : t) polygon.push_back({m.canonical[corner], level[corner]});
+    keep_where([&](const Corner& c) { return c.point.z() - z_low; });
+    keep_where([&](const Corner& c) { return z_high - c.point.z(); });
+    keep_where([](const Corner& c) { return c.level; });
+    for(const Corner& c : polygon)
+      if(hit.vertex == Face_profile::no_vertex || c.point.y() < hit.point.y()) hit.point = c.point, hit.vertex = nearest_corner(m, t, c.point);
   }
   return hit;
 }
@@ -542,11 +586,13 @@ inline std::vector<std::string> secondary_control_point_names()
 ///   tip and subnasale heights: the alar base.
 /// - Ears (seed's v3, v4, v5): within the auricle's box (between the ear top and bottom heights,
 ///   from 0.25 ear heights in front of them to 0.6 behind, lateral of the nearer one to the
-///   midline), the ear-area feature vertex farthest back within the top / bottom quarter of the
-///   ear height, and the outermost surface point on the lateral line through the middle of the
-///   ear top and bottom (`outermost_point_on_lateral_line()`): the ear's middle seen from the
-///   side, where the auricle stands out of the head. When the top
-///   or bottom is no vertex of the ear area (it came from the ear's shape), the ear's part standing
+///   midline), the ear-area feature vertex farthest back within the top quarter of the ear height;
+///   within the bottom quarter the backmost point of the auricle's outline, where the area stands
+///   out of the skull envelope by `ear_outline_share` of its largest protrusion
+///   (`backmost_point_in_slab()`; the feature vertex farthest back when no envelope was fitted);
+///   and the outermost surface point on the lateral line through the middle of the ear top and
+///   bottom (`outermost_point_on_lateral_line()`): the ear's middle seen from the side, where the
+///   auricle stands out of the head. When the top or bottom is no vertex of the ear area (it came from the ear's shape), the ear's part standing
 ///   out of the skull (`find_ear_points()` with `ear_shape`) is the area.
 ///
 /// \param areas `Head_area` per vertex index
@@ -891,6 +937,7 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     const std::string side = ear == right_ear ? "right" : "left";
     const std::size_t top = primary_vertex(side + "_ear_top"), bottom = primary_vertex(side + "_ear_bottom");
     std::vector<std::size_t> members = members_of(ear);
+    Ear_points shape;  // the auricle standing out of the skull (`find_ear_points()`)
     if(top != none && bottom != none) {
       // the auricle's box: between its top and bottom, about half as wide as tall and reaching back
       // from the lobe (Farkas 1994: ~33 mm by ~62 mm), outside the lower of the two points. An ear
@@ -906,10 +953,8 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       // it when the area merged with the hair or missed the ear): the part standing out of the skull
       // is then the ear's area here too, rather than the hair the area reaches into
       auto in_area = [&](std::size_t v) { return std::find(members.begin(), members.end(), v) != members.end(); };
-      if(!in_area(top) || !in_area(bottom)) {
-        const Ear_points shape = internal::ear_points_from_canonical(c, profile, sign, m.mean_edge, options.ear_shape);
-        if(shape.found()) members = shape.part;
-      }
+      shape = internal::ear_points_from_canonical(c, profile, sign, m.mean_edge, options.ear_shape);
+      if((!in_area(top) || !in_area(bottom)) && shape.found()) members = shape.part;
       if(members.size() < options.min_area_vertices) {
         members.clear();
         for(std::size_t i = 0; i < n; ++i)
@@ -936,7 +981,24 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     };
     const double quarter = options.ear_rim_fraction * height;
     add(side + "_ear_upper_back", farthest_back(c[top].z() - quarter, c[top].z()), head_area_name(ear), "no ear feature vertex in the top quarter");
-    add(side + "_ear_lower_back", farthest_back(c[bottom].z(), c[bottom].z() + quarter), head_area_name(ear), "no ear feature vertex in the bottom quarter");
+    // the lower back as the auricle's outline, not as a feature vertex: behind the lobe the
+    // cephaloauricular sulcus is a crease as strong as the helix rim, and the feature vertex farthest
+    // back jumped between the rim and the head behind it (14 % IOD between WaltHead's resolutions);
+    // the outline at half the auricle's peak protrusion follows the rim wherever the sampling is
+    double peak = 0;
+    if(!shape.protrusion.empty())
+      for(std::size_t i : members) peak = std::max(peak, shape.protrusion[i]);
+    if(peak > options.ear_shape.min_protrusion) {
+      const double rim_level = std::max(options.ear_shape.min_protrusion, options.ear_outline_share * peak);
+      std::vector<char> in_area(n, 0);
+      for(std::size_t i : members) in_area[i] = 1;
+      std::vector<double> level(n);
+      for(std::size_t i = 0; i < n; ++i) level[i] = shape.protrusion[i] - rim_level;
+      add_surface_point(side + "_ear_lower_back", internal::backmost_point_in_slab(m, in_area, level, c[bottom].z(), c[bottom].z() + quarter),
+                        head_area_name(ear), "the auricle has no point in the bottom quarter");
+    } else {
+      add(side + "_ear_lower_back", farthest_back(c[bottom].z(), c[bottom].z() + quarter), head_area_name(ear), "no ear feature vertex in the bottom quarter");
+    }
     // seen from the side, not as the area's point nearest the midpoint: the area's extent changes with
     // the sampling (WaltHead's merges with the hair), and its nearest point moved up to 16.6 % IOD
     // between resolutions; the area vertex nearest the midpoint where the line meets no triangle
