@@ -8,6 +8,13 @@ set(HF_COMMON_DEFINITIONS
   HF_SHARED_DATA_DIR="${HF_SHARED_DATA_DIR}"
   HF_CLI_PATH="$<TARGET_FILE:head_features>")
 
+# The tests compile at -O1 unless told otherwise: a third less compile time than -O3 on the heavy
+# units (test_fitting_curvatures 103 -> 67 s), and the same results: nothing is built with
+# -ffast-math, so no level reassociates a floating-point operation, and the x86-64 baseline has no
+# fused multiply-add to contract into. The CLI, the tools library (with the instances the tests
+# link) and the benchmarks keep the build type's flags.
+set(HF_TEST_OPTIMIZATION "-O1" CACHE STRING "optimisation flag for the unit tests (empty: the build type's)")
+
 # One executable per test_*.cpp; each links the tools library and gtest_main.
 file(GLOB HF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${HF_TEST_SOURCES})
@@ -16,7 +23,7 @@ foreach(source ${HF_TEST_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE CGAL_Head_features_tools GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE ${HF_COMMON_DEFINITIONS})
-  target_compile_options(${name} PRIVATE ${HF_WARNINGS})
+  target_compile_options(${name} PRIVATE ${HF_WARNINGS} ${HF_TEST_OPTIMIZATION})
   add_dependencies(${name} head_features)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
