@@ -990,11 +990,11 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       for(std::size_t i : members) peak = std::max(peak, shape.protrusion[i]);
     if(peak > options.ear_shape.min_protrusion) {
       const double rim_level = std::max(options.ear_shape.min_protrusion, options.ear_outline_share * peak);
-      std::vector<char> in_area(n, 0);
-      for(std::size_t i : members) in_area[i] = 1;
+      std::vector<char> is_member(n, 0);
+      for(std::size_t i : members) is_member[i] = 1;
       std::vector<double> level(n);
       for(std::size_t i = 0; i < n; ++i) level[i] = shape.protrusion[i] - rim_level;
-      add_surface_point(side + "_ear_lower_back", internal::backmost_point_in_slab(m, in_area, level, c[bottom].z(), c[bottom].z() + quarter),
+      add_surface_point(side + "_ear_lower_back", internal::backmost_point_in_slab(m, is_member, level, c[bottom].z(), c[bottom].z() + quarter),
                         head_area_name(ear), "the auricle has no point in the bottom quarter");
     } else {
       add(side + "_ear_lower_back", farthest_back(c[bottom].z(), c[bottom].z() + quarter), head_area_name(ear), "no ear feature vertex in the bottom quarter");
