@@ -592,8 +592,9 @@ inline std::vector<std::string> secondary_control_point_names()
 ///   (`backmost_point_in_slab()`; the feature vertex farthest back when no envelope was fitted);
 ///   and the outermost surface point on the lateral line through the middle of the ear top and
 ///   bottom (`outermost_point_on_lateral_line()`): the ear's middle seen from the side, where the
-///   auricle stands out of the head. When the top or bottom is no vertex of the ear area (it came from the ear's shape), the ear's part standing
-///   out of the skull (`find_ear_points()` with `ear_shape`) is the area.
+///   auricle stands out of the head. When the top or bottom is no vertex of the ear area (it came
+///   from the ear's shape), the ear's part standing out of the skull (`find_ear_points()` with
+///   `ear_shape`) is the area.
 ///
 /// \param areas `Head_area` per vertex index
 /// \param evaluation the important-area evaluation per vertex index (|H| by default), NaN where unknown
@@ -984,7 +985,7 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     // the lower back as the auricle's outline, not as a feature vertex: behind the lobe the
     // cephaloauricular sulcus is a crease as strong as the helix rim, and the feature vertex farthest
     // back jumped between the rim and the head behind it (14 % IOD between WaltHead's resolutions);
-    // the outline at half the auricle's peak protrusion follows the rim wherever the sampling is
+    // the outline at half the area's largest protrusion follows the rim wherever the sampling is
     double peak = 0;
     if(!shape.protrusion.empty())
       for(std::size_t i : members) peak = std::max(peak, shape.protrusion[i]);
