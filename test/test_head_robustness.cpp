@@ -257,7 +257,19 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   // the lower back points on the auricle's outline at half its peak protrusion: 2.7 / 3.4 % (5.0 / 6.0
   // as the ear feature vertex farthest back)
   for(const char* name : {"right_ear_lower_back", "left_ear_lower_back"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
-  // all 53: measured 5.12 % on average, 26 within 5 % (5.21 and 24 with the lower back points as feature
+  // the second lid margin keeps 0.15 corner distances from the first (tapering at the corners): left
+  // lower lids 1.8-4.1 % (5.4-9.8 when the second path could run beside the first, which it did on the
+  // Loop copy only); every lid 1.8-9.2, the right ones following their corners (7.2 / 5.3)
+  for(const char* name : {"outer_sixth", "outer", "inner", "inner_sixth"})
+    EXPECT_LT(spread_of(spread, std::string("left_eye_lower_lid_") + name), 0.06) << name;
+  for(const char* side : {"right", "left"})
+    for(const char* lid : {"upper", "lower"})
+      for(const auto& p : HF::internal::lid_points()) {
+        const std::string name = std::string(side) + "_eye_" + lid + "_lid_" + p.suffix;
+        EXPECT_LT(spread_of(spread, name), 0.13) << name;
+      }
+  // all 53: measured 4.71 % on average, 30 within 5 % (5.12 and 26 with the second lid margin beside the
+  // first; 5.21 and 24 with the lower back points as feature
   // vertices; 5.29 and 23 with the subnasale as the height-binned
   // profile's corner; 5.15 and 24 with the ear middles as the area's
   // point nearest the midpoint; 5.67 and 23 with the nose base at the deepest valley; 10.8 before the
@@ -269,7 +281,7 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   // (seen from the side) follow the midpoint of their top and bottom: right 3.4 % (top and bottom 3.1 /
   // 3.5 apart), left 8.3 (its top 10.8); 0.6 / 3.7 as the area's point nearest the midpoint, 3.9 / 5.4 as
   // its vertex nearest it
-  EXPECT_LT(mean_spread(spread), 0.075);
+  EXPECT_LT(mean_spread(spread), 0.066);
   EXPECT_LT(spread_of(spread, "right_ear_middle"), 0.05);
   EXPECT_LT(spread_of(spread, "left_ear_middle"), 0.09);
   for(const char* name : {"nose_middle", "nose_bridge"}) EXPECT_LT(spread_of(spread, name), 0.08) << name;

@@ -95,11 +95,12 @@ HF::Landmark_set eye_corners(const Flat_eye& e)
   return set;
 }
 
-HF::Landmark_set run_on_flat_eye(const Flat_eye& e, const std::vector<double>& evaluation)
+HF::Landmark_set run_on_flat_eye(const Flat_eye& e, const std::vector<double>& evaluation,
+                                 const HF::Secondary_control_point_options& options = {})
 {
   HF::Landmark_set set = eye_corners(e);
   const std::vector<std::int32_t> areas(e.mesh.number_of_vertices(), HF::right_eye);
-  HF::find_secondary_control_points(e.mesh, HF::Head_frame{}, HF::Face_profile{}, areas, evaluation, set);
+  HF::find_secondary_control_points(e.mesh, HF::Head_frame{}, HF::Face_profile{}, areas, evaluation, set, options);
   return set;
 }
 
@@ -207,6 +208,32 @@ TEST(SecondaryControlPoints, LidPointsOnAClosedEyeFollowTheFeatureLine)
   }
   const HF::Landmark_set set = run_on_flat_eye(e, evaluation);
   expect_lid_points_follow_the_definition(e, set, 2 * e.h / e.b);
+}
+
+TEST(SecondaryControlPoints, TheLowerLidIsASecondLineNotTheFlankOfTheFirst)
+{
+  const Flat_eye e = make_flat_eye(false);
+  // a strong feature band several vertex rows wide along the upper arc, and a weaker line along the
+  // lower arc: two disjoint paths fit inside the band
+  std::vector<double> evaluation(e.mesh.number_of_vertices(), 0.1);
+  for(auto v : e.mesh.vertices()) {
+    const auto& p = e.mesh.point(v);
+    const double off = std::abs(ellipse_level(e, Eigen::Vector3d(p.x(), p.y(), p.z())) - 1);
+    if(p.z() > 0 && off < 0.4) evaluation[v.idx()] = 1;
+    else if(p.z() < 0 && off < 2 * e.h / e.b) evaluation[v.idx()] = 0.2;
+  }
+  const HF::Landmark_set set = run_on_flat_eye(e, evaluation);
+  // the band's paths lie up to 0.4 off level 1, plus the grid's staircase
+  expect_lid_points_follow_the_definition(e, set, 0.4 + 2 * e.h / e.b);
+  for(const auto& p : HF::internal::lid_points())
+    EXPECT_LT(set.find(std::string("right_eye_lower_lid_") + p.suffix)->position.z(), 0) << p.suffix;
+
+  // without the separation the second path is the band's other flank, above the corner line
+  HF::Secondary_control_point_options adjacent;
+  adjacent.lid_margin_separation = 0;
+  const HF::Landmark_set flank = run_on_flat_eye(e, evaluation, adjacent);
+  EXPECT_GT(flank.find("right_eye_lower_lid_outer")->position.z(), 0);
+  EXPECT_GT(flank.find("right_eye_lower_lid_inner")->position.z(), 0);
 }
 
 TEST(SecondaryControlPoints, MissingCornersMakeTheirPointsMissingWithAReason)

@@ -44,6 +44,11 @@ struct Secondary_control_point_options {
   /// the weight of a non-feature vertex relative to the strongest feature vertices in the lid
   /// and lip line path: cost = length / (floor + min(evaluation / mean, 3)).
   double feature_floor = 0.1;
+  /// the second lid margin keeps at least this far from the first, tapering to 0 at the corners as
+  /// 4 s (1 - s) at fraction s along the corner line: two margins of an opening are distinct lines,
+  /// and a path a vertex row beside the first is the same crease's other flank (an open eye's
+  /// margins lie ~0.3 corner distances apart at its middle, Farkas 1994).
+  double lid_margin_separation = 0.15;
   /// how far below the lip line the lower lip search reaches, and above it the upper lip search.
   double lip_search_height = 0.8;
   /// on a closed mouth the stomion lies within this many mouth widths above or below the line
@@ -350,9 +355,10 @@ inline double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3
 /// finds the upper and lower margin between corner vertices `a` and `b`: the halves of a border
 /// loop (an open eye or mouth) passing near the corners, or else two vertex-disjoint cheapest
 /// paths through the strip around the corner line that favour high `evaluation` (the feature line
-/// of the area, seed 000 §3.4: "by the feature detection we get the border of the lips, eyes").
+/// of the area, seed 000 §3.4: "by the feature detection we get the border of the lips, eyes"),
+/// the second at least `separation` x 4 s (1 - s) corner distances from the first at fraction s.
 inline Margins find_margins(const Secondary_mesh& m, std::size_t a, std::size_t b, const Eigen::Vector3d& ca, const Eigen::Vector3d& cb,
-                            const std::vector<double>& evaluation, const Secondary_control_point_options& options)
+                            const std::vector<double>& evaluation, const Secondary_control_point_options& options, double separation = 0)
 {
   Margins margins;
   const double width = (cb - ca).norm();
@@ -428,7 +434,21 @@ inline Margins find_margins(const Secondary_mesh& m, std::size_t a, std::size_t 
     return margins;
   }
   for(std::size_t k = 1; k + 1 < first.size(); ++k) allowed[first[k]] = 0;
-  std::vector<std::size_t> second = cheapest_path(m, a, b, allowed, weight);
+  std::vector<std::size_t> second;
+  if(separation > 0) {
+    // the margins meet at the corners, so the distance kept shrinks toward them
+    std::vector<char> apart = allowed;
+    for(std::size_t i = 0; i < n; ++i) {
+      if(!apart[i] || i == a || i == b) continue;
+      const double s = std::clamp(margins.line.along(m.canonical[i]) / width, 0.0, 1.0);
+      const double keep = separation * width * 4 * s * (1 - s);
+      for(std::size_t k = 0; k + 1 < first.size() && apart[i]; ++k)
+        if(distance_to_segment(m.canonical[i], m.canonical[first[k]], m.canonical[first[k + 1]]) < keep) apart[i] = 0;
+    }
+    second = cheapest_path(m, a, b, apart, weight);
+  }
+  // a strip too narrow for a second line apart: the path beside the first
+  if(second.empty()) second = cheapest_path(m, a, b, allowed, weight);
   // a direct edge between the corners leaves no margin vertex: the second path must differ
   if(second.size() <= 2) second = first;
   const bool first_is_upper = mean_height(m, margins.line, first) >= mean_height(m, margins.line, second);
@@ -557,7 +577,8 @@ inline std::vector<std::string> secondary_control_point_names()
 ///
 /// - Lids (per eye, between its outer and inner corner): the upper and lower lid margin is the
 ///   boundary loop of the eye opening when the eye is a hole, else two vertex-disjoint cheapest
-///   paths between the corners that follow the high values of `evaluation` (the feature line);
+///   paths between the corners that follow the high values of `evaluation` (the feature line), the
+///   second kept `lid_margin_separation` corner distances from the first (tapering at the corners);
 ///   the point at fraction t is where the margin crosses the plane orthogonal to the corner line
 ///   at t (`margin_point_at()`, a point on a margin edge), t = 1/6, 1/3, 2/3, 5/6 from the outer corner.
 /// - Lips (between the mouth corners, t = 1/4, 1/2, 3/4 from the right one): the lip line (the
@@ -609,8 +630,9 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
   if(areas.size() != n || evaluation.size() != n)
     throw Invalid_input("find_secondary_control_points: one area and one evaluation per vertex expected");
   if(!(options.margin_search_width > 0) || !(options.max_opening_perimeter > 0) || !(options.feature_floor > 0) ||
-     !(options.lip_search_height > 0) || !(options.stomion_search_height > 0) || !(options.nostril_min_lateral >= 0) || !(options.nostril_max_depth_behind_base > 0) || !(options.ear_rim_fraction > 0 && options.ear_rim_fraction <= 1))
-    throw Invalid_input("find_secondary_control_points: the options must be positive (ear_rim_fraction at most 1)");
+     !(options.lip_search_height > 0) || !(options.stomion_search_height > 0) || !(options.nostril_min_lateral >= 0) || !(options.nostril_max_depth_behind_base > 0) || !(options.ear_rim_fraction > 0 && options.ear_rim_fraction <= 1) ||
+     !(options.lid_margin_separation >= 0))
+    throw Invalid_input("find_secondary_control_points: the options must be positive (ear_rim_fraction at most 1, lid_margin_separation at least 0)");
   const internal::Secondary_mesh m = internal::make_secondary_mesh(tm, Geometry::vertex_point_map(tm, np), frame);
   const auto& c = m.canonical;
   constexpr std::size_t none = Face_profile::no_vertex;
@@ -665,7 +687,8 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     if(outer == none) problem = why_missing(eye + "_outer");
     else if(inner == none) problem = why_missing(eye + "_inner");
     else {
-      margins = internal::find_margins(m, outer, inner, primary_point(eye + "_outer"), primary_point(eye + "_inner"), evaluation, options);
+      margins = internal::find_margins(m, outer, inner, primary_point(eye + "_outer"), primary_point(eye + "_inner"), evaluation, options,
+                                      options.lid_margin_separation);
       if(!margins.problem.empty()) problem = "no lid margin between the " + eye + " corners: " + margins.problem;
     }
     for(const char* lid : {"upper", "lower"})
