@@ -843,10 +843,11 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     // forward: a point between vertices, so that it does not move by up to half an edge with the
     // sampling (`vertex` is the nearest mesh vertex)
     const double band = std::max(0.02 * frame.scale, m.mean_edge);
+    auto on_midline = [&](const Eigen::Vector3d& p) { return internal::nearest_on_midline_plane(c, m.triangles, p, 3 * m.mean_edge); };
     auto add_midline_point = [&](const std::string& name, double z, const std::string& why_not) {
       const internal::Surface_hit hit = internal::frontmost_point_at_height(m, profile.tip.x(), band, z);
       if(hit.vertex == none) landmarks.missing.push_back({name, why_not});
-      else landmarks.landmarks.push_back({name, frame.from_canonical(hit.point), std::int64_t(hit.vertex), "nose"});
+      else landmarks.landmarks.push_back({name, frame.from_canonical(on_midline(hit.point)), std::int64_t(hit.vertex), "nose"});
     };
     const std::string no_tip = "no nose tip in the face profile";
     const std::string no_root = profile.problems.empty() ? std::string("no nose root") : profile.problems.front();
@@ -876,8 +877,9 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       for(std::size_t i = 0; i < n; ++i)
         if(std::abs(c[i].x() - profile.tip.x()) <= band && std::abs(c[i].z() - z) <= half && (columella == none || c[i].y() > c[columella].y()))
           columella = i;
-      add("columella", columella, "nose", "no midline vertex half way between the nose tip and the subnasale");
-      add_surface_point("subnasale", subnasale, "nose", "");
+      add_surface_point("columella", {columella == none ? Eigen::Vector3d::Zero() : on_midline(c[columella]), columella}, "nose",
+                        "no midline vertex half way between the nose tip and the subnasale");
+      add_surface_point("subnasale", {on_midline(subnasale.point), subnasale.vertex}, "nose", "");
     }
     const std::vector<std::size_t> nose_members = members_of(nose);
     const std::vector<std::size_t> features = features_of(nose_members);
