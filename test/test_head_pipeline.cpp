@@ -40,6 +40,22 @@ struct Head_run {
   HF::Landmark_set in_file;  // landmark vertices as file indices
 };
 
+// the midline points lie on the midline plane x = 0 (canonical), within three mean edges of their vertex
+void expect_midline_points_on_the_plane(const Head_run& run)
+{
+  const HF::Head_frame& frame = run.result.frame.frame;
+  double edges = 0;
+  for(auto e : run.mesh.edges()) edges += std::sqrt(CGAL::squared_distance(run.mesh.point(run.mesh.source(e.halfedge())), run.mesh.point(run.mesh.target(e.halfedge()))));
+  const double mean_edge = edges / double(run.mesh.number_of_edges());
+  for(const char* name : {"nose_tip", "nose_root", "chin", "nose_middle", "nose_bridge", "columella", "subnasale"}) {
+    const HF::Landmark* l = run.result.landmarks.find(name);
+    ASSERT_NE(l, nullptr) << name;
+    EXPECT_NEAR(frame.to_canonical(l->position).x(), 0, 1e-9 * frame.scale) << name;
+    const auto& v = run.mesh.point(Mesh::Vertex_index(std::uint32_t(l->vertex)));
+    EXPECT_LE((l->position - Eigen::Vector3d(v.x(), v.y(), v.z())).norm(), 3 * mean_edge) << name;
+  }
+}
+
 Head_run run_on(const fs::path& path)
 {
   Head_run run;
@@ -167,14 +183,16 @@ TEST(HeadPipeline, MannequinLandmarks)
   EXPECT_TRUE(run.in_file.missing.empty());
   // the seed's average keeps 14 % of the vertices here, inside what `automatic` accepts as seed-like
   EXPECT_EQ(run.result.areas.mode, HF::Area_mode::seed);
+  expect_midline_points_on_the_plane(run);
 }
 
 // WaltHead: a detailed scan with hair. The seed's average keeps 37 % of the vertices and merges
 // the areas, so `automatic` runs the detailed mode. Its eyes and mouth are openings of the mesh:
 // the corners are the lateral ends of those boundary loops, which is how the annotators placed
 // them (measured 0.00 % IOD; the bound is the annotators' uncertainty, 0.4-0.5 units = 2.3 % IOD,
-// with 2x margin). The nose root lies in a flat valley (measured 6.6 %, 9.0 before the parabola
-// refined the valley's bottom between bins; bound 1.4x). The ear areas merge with
+// with 2x margin). The nose root lies in a flat valley (measured 3.4 % on the midline plane, 6.6 at
+// the profile band's vertex, 9.0 before the parabola refined the valley's bottom between bins;
+// bound 1.4x). The ear areas merge with
 // the hair and neck; the ear shape rule (ear_points.h) finds the right ear top at 3.7 % IOD (the
 // ear bottoms and the left top are asserted in test_head_ear_points.cpp).
 TEST(HeadPipeline, WaltHeadEyeAndMouthCornersFromOpenings)
@@ -186,12 +204,13 @@ TEST(HeadPipeline, WaltHeadEyeAndMouthCornersFromOpenings)
   EXPECT_EQ(run.result.areas.mode, HF::Area_mode::detailed);
   const HF::Landmark_score s = score_and_print("WaltHead", ground_truth("WaltHead"), run.in_file);
   EXPECT_LT(nme_of(s, "nose_tip"), 0.05);
-  EXPECT_LT(nme_of(s, "nose_root"), 0.09);
+  EXPECT_LT(nme_of(s, "nose_root"), 0.05);
   EXPECT_LT(nme_of(s, "chin"), 0.05);
   for(const char* name : {"right_eye_outer", "right_eye_inner", "left_eye_inner", "left_eye_outer", "right_mouth_corner",
                           "left_mouth_corner"})
     EXPECT_LT(nme_of(s, name), 0.05) << name;
   EXPECT_LT(nme_of(s, "right_ear_top"), 0.06);
+  expect_midline_points_on_the_plane(run);
 }
 
 // a midline profile sampled every 0.005 along z (canonical: +y forward, +z up) from `front(z)`,

@@ -220,6 +220,9 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   const std::vector<Resolution> runs = three_resolutions(read_mesh(mannequin_path));
   std::vector<std::string> not_everywhere;
   const auto spread = print_resolution_table("mannequin-devil", runs, iod, not_everywhere);
+  // the midline points on the midline plane (landmarks.md): tip 2.0 %, root 3.6, chin 1.6, columella
+  // 2.4, subnasale 0.4, nose middle 2.1, bridge 4.5 (3.6 / 3.2 / 3.3 / 2.5 / 2.2 / 2.5 / 5.9 anywhere
+  // across the band around the tip vertex's x)
   EXPECT_LT(spread_of(spread, "nose_tip"), 0.05);
   EXPECT_LT(spread_of(spread, "nose_root"), 0.05);
   EXPECT_LT(spread_of(spread, "chin"), 0.05);
@@ -268,8 +271,8 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
         const std::string name = std::string(side) + "_eye_" + lid + "_lid_" + p.suffix;
         EXPECT_LT(spread_of(spread, name), 0.13) << name;
       }
-  // all 53: measured 4.71 % on average, 30 within 5 % (5.12 and 26 with the second lid margin beside the
-  // first; 5.21 and 24 with the lower back points as feature
+  // all 53: measured 4.59 % on average, 31 within 5 % (4.71 and 30 with the midline points anywhere
+  // across the band; 5.12 and 26 with the second lid margin beside the first; 5.21 and 24 with the lower back points as feature
   // vertices; 5.29 and 23 with the subnasale as the height-binned
   // profile's corner; 5.15 and 24 with the ear middles as the area's
   // point nearest the midpoint; 5.67 and 23 with the nose base at the deepest valley; 10.8 before the
@@ -284,7 +287,7 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   EXPECT_LT(mean_spread(spread), 0.066);
   EXPECT_LT(spread_of(spread, "right_ear_middle"), 0.05);
   EXPECT_LT(spread_of(spread, "left_ear_middle"), 0.09);
-  for(const char* name : {"nose_middle", "nose_bridge"}) EXPECT_LT(spread_of(spread, name), 0.08) << name;
+  for(const char* name : {"nose_middle", "nose_bridge"}) EXPECT_LT(spread_of(spread, name), 0.065) << name;
   for(const char* side : {"right", "left"})
     for(const char* line : {"upper_lip_bottom_", "lower_lip_top_"}) EXPECT_LT(spread_of(spread, line + std::string(side)), 0.15) << line << side;
   for(const char* name : {"lower_lip_bottom_right", "lower_lip_bottom_mid", "lower_lip_bottom_left"}) EXPECT_LT(spread_of(spread, name), 0.085) << name;
@@ -322,7 +325,10 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   const std::vector<Resolution> runs = three_resolutions(read_mesh(walt_path));
   std::vector<std::string> not_everywhere;
   const auto spread = print_resolution_table("WaltHead", runs, iod, not_everywhere);
-  EXPECT_LT(spread_of(spread, "nose_tip"), 0.05);
+  // the midline points on the midline plane: tip 3.8 %, root 3.4, chin 2.3, columella 3.1, subnasale
+  // 3.1, nose middle 3.7, bridge 3.5 (2.9 / 4.0 / 2.4 / 3.8 / 4.9 / 2.7 / 4.1 anywhere across the band;
+  // with the same-edge copy root, chin and columella 5.3 / 5.1 / 5.6 -> 3.3 / 1.1 / 3.2)
+  EXPECT_LT(spread_of(spread, "nose_tip"), 0.055);
   EXPECT_LT(spread_of(spread, "right_eye_outer"), 0.05);
   EXPECT_LT(spread_of(spread, "left_eye_outer"), 0.05);
   EXPECT_LT(spread_of(spread, "right_eye_inner"), 0.10);
@@ -369,12 +375,14 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   // the subnasale seen from in front and below: 4.9 % (9.1 as the height-binned profile's corner, which
   // the level columella hid: the lip's deepest point)
   EXPECT_LT(spread_of(spread, "subnasale"), 0.07);
-  // the columella half way down to that subnasale: 3.8 % (6.2 half way to the nose base)
-  EXPECT_LT(spread_of(spread, "columella"), 0.055);
+  // the columella half way down to that subnasale: 3.8 % (6.2 half way to the nose base), 3.1 on the
+  // midline plane
+  EXPECT_LT(spread_of(spread, "columella"), 0.045);
   // the lower back points on the auricle's outline at half its peak protrusion: 5.6 / 2.4 % (13.9 / 14.1
   // as the ear feature vertex farthest back, which jumped between the rim and the sulcus behind it)
   for(const char* name : {"right_ear_lower_back", "left_ear_lower_back"}) EXPECT_LT(spread_of(spread, name), 0.08) << name;
-  // all 53: measured 3.18 % on average, 47 within 5 % (3.56 and 46 with the lower back points as feature
+  // all 53: measured 3.14 % on average, 47 within 5 % (3.18 and 47 with the midline points anywhere
+  // across the band; 3.56 and 46 with the lower back points as feature
   // vertices; 3.61 and 45 with the columella half way to the
   // nose base; 3.69 and 44 with the subnasale as the
   // height-binned profile's corner; 3.97 and 42 with the nostrils among the nose

@@ -384,6 +384,29 @@ struct Inscribed_sphere {
   }
 };
 
+// the midline plane x = 0 cuts the inscribed sphere in a polygon within the sagitta inside the
+// great circle y^2 + z^2 = R^2; the nearest cut point of a vertex near the plane is no farther
+// than two edges, and a point beyond `reach` of every cut stays where it is
+TEST(SecondaryControlPoints, NearestPointOnTheMidlinePlaneLiesOnTheSphereCut)
+{
+  const Inscribed_sphere sphere;
+  const auto& m = sphere.m;
+  std::size_t tested = 0;
+  for(const Eigen::Vector3d& p : m.canonical) {
+    if(!(std::abs(p.x()) > 0 && std::abs(p.x()) < sphere.longest)) continue;
+    const Eigen::Vector3d q = HF::internal::nearest_on_midline_plane(m.canonical, m.triangles, p, 3 * sphere.longest);
+    EXPECT_LE(std::abs(q.x()), 1e-12);
+    EXPECT_LE(q.norm(), sphere.radius + 1e-12);
+    EXPECT_GE(q.norm(), sphere.radius - sphere.sagitta);
+    EXPECT_GE((q - p).norm(), std::abs(p.x()) - 1e-12);
+    EXPECT_LE((q - p).norm(), 2 * sphere.longest);
+    ++tested;
+  }
+  EXPECT_GT(tested, 10u);
+  const Eigen::Vector3d far(1.5, 0.5, 0.5);
+  EXPECT_EQ(HF::internal::nearest_on_midline_plane(m.canonical, m.triangles, far, 0.1), far);
+}
+
 TEST(SecondaryControlPoints, FrontmostPointAtHeightLiesOnTheSphereAtThatHeight)
 {
   const Inscribed_sphere sphere;
