@@ -391,10 +391,13 @@ TEST(SecondaryControlPoints, NearestPointOnTheMidlinePlaneLiesOnTheSphereCut)
 {
   const Inscribed_sphere sphere;
   const auto& m = sphere.m;
+  HF::internal::Midline_cut cut;
+  for(const auto& t : m.triangles) cut.add_triangle(m.canonical[t[0]], m.canonical[t[1]], m.canonical[t[2]]);
+  EXPECT_GT(cut.segments.size(), 10u);
   std::size_t tested = 0;
   for(const Eigen::Vector3d& p : m.canonical) {
     if(!(std::abs(p.x()) > 0 && std::abs(p.x()) < sphere.longest)) continue;
-    const Eigen::Vector3d q = HF::internal::nearest_on_midline_plane(m.canonical, m.triangles, p, 3 * sphere.longest);
+    const Eigen::Vector3d q = cut.nearest(p, 3 * sphere.longest);
     EXPECT_LE(std::abs(q.x()), 1e-12);
     EXPECT_LE(q.norm(), sphere.radius + 1e-12);
     EXPECT_GE(q.norm(), sphere.radius - sphere.sagitta);
@@ -404,7 +407,7 @@ TEST(SecondaryControlPoints, NearestPointOnTheMidlinePlaneLiesOnTheSphereCut)
   }
   EXPECT_GT(tested, 10u);
   const Eigen::Vector3d far(1.5, 0.5, 0.5);
-  EXPECT_EQ(HF::internal::nearest_on_midline_plane(m.canonical, m.triangles, far, 0.1), far);
+  EXPECT_EQ(cut.nearest(far, 0.1), far);
 }
 
 TEST(SecondaryControlPoints, FrontmostPointAtHeightLiesOnTheSphereAtThatHeight)

@@ -86,33 +86,42 @@ struct Area_separation_report {
 
 namespace internal {
 
-/// the point nearest `p` where the midline plane x = 0 (canonical: through the head's centroid,
-/// parallel to the symmetry plane) cuts `triangles`; `p` itself when no cut passes within `reach`.
-/// A midline landmark taken from a band of vertices around the nose tip's x lies anywhere across
-/// that band, and the tip vertex's own x moves with the sampling.
-inline Eigen::Vector3d nearest_on_midline_plane(const std::vector<Eigen::Vector3d>& canonical,
-                                                const std::vector<std::array<std::size_t, 3>>& triangles,
-                                                const Eigen::Vector3d& p, double reach)
-{
-  Eigen::Vector3d best = p;
-  double best_distance = reach;
-  for(const auto& t : triangles) {
+/// where the midline plane x = 0 (canonical: through the head's centroid, parallel to the symmetry
+/// plane) cuts a surface: one segment per triangle crossing it. A midline landmark taken from a band
+/// of vertices around the nose tip's x lies anywhere across that band, and the tip vertex's own x
+/// moves with the sampling; `nearest()` moves it onto the plane.
+struct Midline_cut {
+  std::vector<std::array<Eigen::Vector3d, 2>> segments;
+
+  /// the cut's point nearest `p`; `p` itself when the cut passes no closer than `reach`
+  Eigen::Vector3d nearest(const Eigen::Vector3d& p, double reach) const
+  {
+    Eigen::Vector3d best = p;
+    double best_distance = reach;
+    for(const auto& [a, b] : segments) {
+      const Eigen::Vector3d d = b - a;
+      const double s = std::clamp((p - a).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
+      if(const Eigen::Vector3d q = a + s * d; (q - p).norm() < best_distance) best_distance = (q - p).norm(), best = q;
+    }
+    return best;
+  }
+
+  /// adds the cut of triangle (a, b, c), if it crosses the plane
+  void add_triangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
+  {
+    const std::array<const Eigen::Vector3d*, 3> corners{&a, &b, &c};
     std::array<Eigen::Vector3d, 2> ends;
     std::size_t found = 0;
     for(std::size_t k = 0; k < 3 && found < 2; ++k) {
-      const Eigen::Vector3d &a = canonical[t[k]], &b = canonical[t[(k + 1) % 3]];
-      if((a.x() < 0) == (b.x() < 0)) continue;
-      ends[found++] = a - a.x() / (b.x() - a.x()) * (b - a);
+      const Eigen::Vector3d &p = *corners[k], &q = *corners[(k + 1) % 3];
+      if((p.x() < 0) == (q.x() < 0)) continue;
+      ends[found++] = p - p.x() / (q.x() - p.x()) * (q - p);
     }
-    if(found < 2) continue;
-    const Eigen::Vector3d d = ends[1] - ends[0];
-    const double s = std::clamp((p - ends[0]).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
-    if(const Eigen::Vector3d q = ends[0] + s * d; (q - p).norm() < best_distance) best_distance = (q - p).norm(), best = q;
+    if(found == 2) segments.push_back(ends);
   }
-  return best;
-}
+};
 
-// a bin index per height; the front of the profile in a bin is its most forward vertex
+// a bin index per height; the front of the profile in a bin is its most forward vertex// a bin index per height; the front of the profile in a bin is its most forward vertex
 struct Front_profile {
   double z0 = 0, bin = 1;
   std::vector<double> front;

@@ -843,7 +843,9 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     // forward: a point between vertices, so that it does not move by up to half an edge with the
     // sampling (`vertex` is the nearest mesh vertex)
     const double band = std::max(0.02 * frame.scale, m.mean_edge);
-    auto on_midline = [&](const Eigen::Vector3d& p) { return internal::nearest_on_midline_plane(c, m.triangles, p, 3 * m.mean_edge); };
+    internal::Midline_cut midline;
+    for(const auto& t : m.triangles) midline.add_triangle(c[t[0]], c[t[1]], c[t[2]]);
+    auto on_midline = [&](const Eigen::Vector3d& p) { return midline.nearest(p, 3 * m.mean_edge); };
     auto add_midline_point = [&](const std::string& name, double z, const std::string& why_not) {
       const internal::Surface_hit hit = internal::frontmost_point_at_height(m, profile.tip.x(), band, z);
       if(hit.vertex == none) landmarks.missing.push_back({name, why_not});
