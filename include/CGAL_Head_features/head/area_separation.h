@@ -121,7 +121,7 @@ struct Midline_cut {
   }
 };
 
-// a bin index per height; the front of the profile in a bin is its most forward vertex// a bin index per height; the front of the profile in a bin is its most forward vertex
+// a bin index per height; the front of the profile in a bin is its most forward vertex
 struct Front_profile {
   double z0 = 0, bin = 1;
   std::vector<double> front;

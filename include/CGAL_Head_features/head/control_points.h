@@ -343,7 +343,8 @@ inline std::vector<Face_opening> classify_face_openings(const std::vector<std::v
 }
 
 /// \ingroup HF_head
-/// finds the control points: nose_tip, nose_root and chin from `profile`; the outer and inner
+/// finds the control points: nose_tip, nose_root and chin from `profile`, each moved to the nearest
+/// point of the midline plane's cut through the surface (`internal::Midline_cut`); the outer and inner
 /// corner of each eye as the feature vertices of the eye area farthest from and closest to the
 /// symmetry plane; the mouth corners as the lips' feature vertices farthest right and left; the
 /// top and bottom of each ear as the highest (at the apex of the helix's arc,

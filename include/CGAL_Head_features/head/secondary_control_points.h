@@ -591,12 +591,15 @@ inline std::vector<std::string> secondary_control_point_names()
 ///   profile's end below the nose base; the lower one the most forward profile point between the
 ///   lip line and the deepest dip below it, the labiomental fold. These are surface points; their
 ///   `vertex` is the nearer end of the edge they lie on.
-/// - Nose: subnasale = `profile.nose_base`; nose_middle and nose_bridge are the most forward
+/// - Nose: the subnasale is the midline profile's corner seen from in front and below
+///   (`subnasale_seen_from_below()`); nose_middle and nose_bridge are the most forward
 ///   surface points of the midline band (`frontmost_point_at_height()`; their `vertex` is the
 ///   nearest mesh vertex) at the heights half way from the tip to the root and of the upper lids'
 ///   1/3 and 2/3 points; the columella is the most forward midline vertex within half an edge of
-///   the height half way from the tip to the subnasale; a nostril modelled as a hole (an opening,
-///   neither eye nor mouth, wholly within half a nose length of the midline) is its rim's vertex
+///   the height half way from the tip to the subnasale; these four are then moved to the nearest
+///   point of the midline plane's cut through the surface (`internal::Midline_cut`); a nostril
+///   modelled as a hole (an opening, neither eye nor mouth, wholly within half a nose length of the
+///   midline) is its rim's vertex
 ///   farthest lateral plus down from the tip; otherwise the nostrils are the
 ///   nose-area feature vertices farthest lateral plus down from the tip, at least `nostril_min_lateral` of the
 ///   nose's half width from the midline and at most `nostril_max_depth_behind_base` L behind the
@@ -841,7 +844,8 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     const std::size_t tip = profile.nose_tip;
     // the frontmost surface point of the midline band at height z on the nose's ridge, which faces
     // forward: a point between vertices, so that it does not move by up to half an edge with the
-    // sampling (`vertex` is the nearest mesh vertex)
+    // sampling, then moved onto the midline plane (`internal::Midline_cut`) as the columella and the
+    // subnasale are (`vertex` is the mesh vertex nearest the frontmost point)
     const double band = std::max(0.02 * frame.scale, m.mean_edge);
     internal::Midline_cut midline;
     for(const auto& t : m.triangles) midline.add_triangle(c[t[0]], c[t[1]], c[t[2]]);
