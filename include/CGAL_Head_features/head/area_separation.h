@@ -86,8 +86,9 @@ struct Area_separation_report {
 
 namespace internal {
 
-/// where the midline plane x = 0 (canonical: through the head's centroid, parallel to the symmetry
-/// plane) cuts a surface: one segment per triangle crossing it. A midline landmark taken from a band
+/// where the midline plane x = 0 (canonical: through the head's centroid, orthogonal to the frame's
+/// right axis, which an estimated frame takes from the symmetry plane) cuts a surface: one segment
+/// per triangle crossing it. A midline landmark taken from a band
 /// of vertices around the nose tip's x lies anywhere across that band, and the tip vertex's own x
 /// moves with the sampling; `nearest()` moves it onto the plane.
 struct Midline_cut {
