@@ -391,8 +391,7 @@ TEST(SecondaryControlPoints, NearestPointOnTheMidlinePlaneLiesOnTheSphereCut)
 {
   const Inscribed_sphere sphere;
   const auto& m = sphere.m;
-  HF::internal::Midline_cut cut;
-  for(const auto& t : m.triangles) cut.add_triangle(m.canonical[t[0]], m.canonical[t[1]], m.canonical[t[2]]);
+  const HF::internal::Midline_cut cut(m.canonical, m.triangles);
   EXPECT_GT(cut.segments.size(), 10u);
   std::size_t tested = 0;
   for(const Eigen::Vector3d& p : m.canonical) {

@@ -12,6 +12,7 @@
 #include <CGAL_Head_features/internal/eigen_helpers.h>
 #include <CGAL_Head_features/selection/vertex_regions.h>
 
+#include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
 
 #include <algorithm>
@@ -86,6 +87,24 @@ struct Area_separation_report {
 
 namespace internal {
 
+/// the first three corner vertex indices of each face of `tm` (a triangle mesh's corners); faces
+/// with fewer are skipped
+template <class TriangleMesh>
+std::vector<std::array<std::size_t, 3>> triangle_indices(const TriangleMesh& tm)
+{
+  const auto index = get(CGAL::vertex_index, tm);
+  std::vector<std::array<std::size_t, 3>> triangles;
+  triangles.reserve(num_faces(tm));
+  for(auto f : faces(tm)) {
+    std::array<std::size_t, 3> corners{};
+    std::size_t k = 0;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
+      if(k < 3) corners[k++] = get(index, v);
+    if(k == 3) triangles.push_back(corners);
+  }
+  return triangles;
+}
+
 /// where the midline plane x = 0 (canonical: through the head's centroid, orthogonal to the frame's
 /// right axis, which an estimated frame takes from the symmetry plane) cuts a surface: one segment
 /// per triangle crossing it. A midline landmark taken from a band
@@ -93,6 +112,12 @@ namespace internal {
 /// moves with the sampling; `nearest()` moves it onto the plane.
 struct Midline_cut {
   std::vector<std::array<Eigen::Vector3d, 2>> segments;
+
+  /// the cut of `triangles` (corner indices into `canonical`)
+  Midline_cut(const std::vector<Eigen::Vector3d>& canonical, const std::vector<std::array<std::size_t, 3>>& triangles)
+  {
+    for(const auto& t : triangles) add_triangle(canonical[t[0]], canonical[t[1]], canonical[t[2]]);
+  }
 
   /// the cut's point nearest `p`; `p` itself when the cut passes no closer than `reach`
   Eigen::Vector3d nearest(const Eigen::Vector3d& p, double reach) const
@@ -102,12 +127,14 @@ struct Midline_cut {
     for(const auto& [a, b] : segments) {
       const Eigen::Vector3d d = b - a;
       const double s = std::clamp((p - a).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
-      if(const Eigen::Vector3d q = a + s * d; (q - p).norm() < best_distance) best_distance = (q - p).norm(), best = q;
+      const Eigen::Vector3d q = a + s * d;
+      if(const double distance = (q - p).norm(); distance < best_distance) best_distance = distance, best = q;
     }
     return best;
   }
 
-  /// adds the cut of triangle (a, b, c), if it crosses the plane
+private:
+  // adds the cut of triangle (a, b, c), if it crosses the plane
   void add_triangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
   {
     const std::array<const Eigen::Vector3d*, 3> corners{&a, &b, &c};

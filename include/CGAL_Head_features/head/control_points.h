@@ -403,14 +403,7 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
     set.landmarks.push_back({name, input[vertex], std::int64_t(vertex), area});
   };
   // the profile points on the midline plane (`internal::Midline_cut`), within three mean edges of their vertex
-  internal::Midline_cut midline;
-  for(auto f : faces(tm)) {
-    std::array<std::size_t, 3> t{};
-    std::size_t k = 0;
-    for(auto v : vertices_around_face(halfedge(f, tm), tm))
-      if(k < 3) t[k++] = get(index, v);
-    if(k == 3) midline.add_triangle(canonical[t[0]], canonical[t[1]], canonical[t[2]]);
-  }
+  const internal::Midline_cut midline(canonical, internal::triangle_indices(tm));
   const double midline_reach = 3 * internal::mean_canonical_edge(tm, canonical);
   auto add_profile = [&](const std::string& name, std::size_t vertex, const std::string& why) {
     if(vertex == Face_profile::no_vertex) set.missing.push_back({name, why});

@@ -150,13 +150,7 @@ Secondary_mesh make_secondary_mesh(const TriangleMesh& tm, VertexPointMap vpm, c
     }
     m.border_loops.push_back(std::move(loop));
   }
-  for(auto f : faces(tm)) {
-    std::array<std::size_t, 3> corners{};
-    std::size_t k = 0;
-    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
-      if(k < 3) corners[k++] = get(index, v);
-    if(k == 3) m.triangles.push_back(corners);
-  }
+  m.triangles = triangle_indices(tm);
   return m;
 }
 
@@ -847,8 +841,7 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     // sampling, then moved onto the midline plane (`internal::Midline_cut`) as the columella and the
     // subnasale are (`vertex` is the mesh vertex nearest the frontmost point)
     const double band = std::max(0.02 * frame.scale, m.mean_edge);
-    internal::Midline_cut midline;
-    for(const auto& t : m.triangles) midline.add_triangle(c[t[0]], c[t[1]], c[t[2]]);
+    const internal::Midline_cut midline(c, m.triangles);
     auto on_midline = [&](const Eigen::Vector3d& p) { return midline.nearest(p, 3 * m.mean_edge); };
     auto add_midline_point = [&](const std::string& name, double z, const std::string& why_not) {
       const internal::Surface_hit hit = internal::frontmost_point_at_height(m, profile.tip.x(), band, z);
