@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -34,11 +35,12 @@ struct Grooved_face {
   bool spur = false;
   Eigen::Vector2d spur_from{0.42, -0.16}, spur_to{0.37, -0.4};
   double spur_half_width = 0.03, spur_slope = 0.5;
+  // the wall slope as a function of x (constant `slope` unless set)
+  std::function<double(double)> slope_at;
 };
 
-Grooved_face make_grooved_face(bool spur = false)
+Grooved_face make_grooved_face(bool spur = false, Grooved_face g = {})
 {
-  Grooved_face g;
   g.spur = spur;
   const int nx = 81, nz = 66;  // x in [0, 1.6], z in [-0.8, 0.5]
   std::vector<Mesh::Vertex_index> grid;
@@ -53,7 +55,7 @@ Grooved_face make_grooved_face(bool spur = false)
         const double t = std::clamp((p - g.spur_from).dot(d) / d.squaredNorm(), 0.0, 1.0);
         depth = std::max(depth, g.spur_slope / g.slope * (g.spur_half_width - (p - (g.spur_from + t * d)).norm()));
       }
-      const double y = -g.slope * depth;
+      const double y = -(g.slope_at ? g.slope_at(x) : g.slope) * depth;
       grid.push_back(g.mesh.add_vertex(Mesh::Point(x, y, z)));
       g.canonical.emplace_back(x, y, z);
     }
@@ -103,6 +105,33 @@ TEST(EyeFissure, SpurBelowTheInnerEndIsNotTheCorner)
   const HF::Eye_fissure unbanded = HF::find_eye_fissure(g.mesh, g.canonical, g.profile, HF::right_eye, no_band);
   ASSERT_TRUE(unbanded.found()) << unbanded.problem;
   EXPECT_LT(g.canonical[unbanded.inner].z(), g.z0 - 0.2);
+}
+
+TEST(EyeFissure, StrongFragmentOfAWiderCreaseIsNotTheFissure)
+{
+  // a 0.8 L groove whose medial half has walls nearly four times as steep; on this flat face the
+  // window's mean |H| is small, so the factors are raised until only that half passes the strongest
+  // one (measured: the whole groove up to 32, the steep half alone from 41 to 54), where it is a
+  // plausible crease by its own span (0.4 L)
+  Grooved_face shape;
+  shape.centre = 0.75;
+  shape.half = 0.4;
+  shape.slope_at = [](double x) { return x < 0.7 ? 1.5 : x > 0.8 ? 0.4 : 1.5 - (x - 0.7) / 0.1 * (1.5 - 0.4); };
+  const Grooved_face g = make_grooved_face(false, shape);
+  HF::Eye_fissure_options options;
+  options.strongest_crease_factor = 45;
+  options.crease_factor_step = 5;
+  options.crease_factor = 5;
+  const HF::Eye_fissure fissure = HF::find_eye_fissure(g.mesh, g.canonical, g.profile, HF::right_eye, options);
+  ASSERT_TRUE(fissure.found()) << fissure.problem;
+  const double diagonal = std::sqrt(2.0) * g.h;
+  EXPECT_NEAR(g.canonical[fissure.inner].x(), g.centre - g.half, diagonal);
+  EXPECT_NEAR(g.canonical[fissure.outer].x(), g.centre + g.half, 2 * diagonal);
+  // taking the first factor with a plausible crease stops at the steep half's end
+  options.min_share_of_widest = 0;
+  const HF::Eye_fissure fragment = HF::find_eye_fissure(g.mesh, g.canonical, g.profile, HF::right_eye, options);
+  ASSERT_TRUE(fragment.found()) << fragment.problem;
+  EXPECT_NEAR(g.canonical[fragment.outer].x(), 0.75, 2 * diagonal);
 }
 
 TEST(EyeFissure, MirroredGrooveIsTheLeftEye)

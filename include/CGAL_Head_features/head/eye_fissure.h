@@ -44,6 +44,12 @@ struct Eye_fissure_options {
   /// 4.7 % at 3; the smooth sfm_reference has a plausible crease only at 1.5).
   double strongest_crease_factor = 3.0;
   double crease_factor_step = 0.5;
+  /// a factor's crease is only taken when it spans at least this share of the widest plausible crease
+  /// at any factor: on a coarse mesh the strongest factor can keep a fragment of the fissure (measured:
+  /// on mannequin-devil's 1.5x coarser isotropic copy 0.45-0.48 L at factor 3, 0.81-0.97 L at the
+  /// weaker ones), while running on past the canthus widens the crease by less than a tenth (0.78 ->
+  /// 0.84 L on the input's right eye).
+  double min_share_of_widest = 0.75;
   double link_distance = 0.15;       ///< crease vertices closer than this belong to one crease
   /// the corners are the lateral ends of the crease vertices within this height of the crease's
   /// median height (weighted by -k2): half the open eye's fissure height (Farkas: ~10 mm, 0.2 L).
@@ -100,8 +106,8 @@ inline std::vector<std::vector<std::size_t>> single_linkage_clusters(const std::
 /// k2 <= -f x mean |H| (Meyer et al. 2003 at each window vertex) are chained into creases by
 /// gaps of at most `link_distance` L; a crease is plausible when its lateral span is within
 /// [min_length, max_length] L and its end-to-end line is no steeper than `max_slope`. The factor
-/// f falls from `strongest_crease_factor` to `crease_factor`; the first f with a plausible crease wins,
-/// unless a weaker f's widest plausible crease lies higher, its ends' mean height more than
+/// f falls from `strongest_crease_factor` to `crease_factor`; the first f whose widest plausible crease
+/// spans at least `min_share_of_widest` of the widest at any f wins, unless a weaker f's widest plausible crease lies higher, its ends' mean height more than
 /// `band_half_width` L above the taken one's: then that one is taken (the fold below the lower lid
 /// is concave too; on mannequin-devil's 2.25x coarser isotropic copy it is the more concave one,
 /// and the right outer corner was 15.3 % IOD off the ground truth, 6.0 with this rule).
@@ -122,6 +128,7 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
   if(canonical.size() != num_vertices(tm)) throw Invalid_input("find_eye_fissure: one canonical position per vertex expected");
   if(!(options.window_lateral > options.window_medial) || !(options.crease_factor > 0) || !(options.link_distance > 0) ||
      !(options.band_half_width > 0) || !(options.strongest_crease_factor >= options.crease_factor) || !(options.crease_factor_step > 0) ||
+     !(options.min_share_of_widest >= 0 && options.min_share_of_widest <= 1) ||
      !(options.max_length > options.min_length) || !(options.max_slope > 0))
     throw Invalid_input("find_eye_fissure: inconsistent options");
   if(profile.nose_tip == Face_profile::no_vertex || profile.nose_root == Face_profile::no_vertex || !(profile.nose_length > 0)) {
@@ -185,7 +192,8 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
   std::string rejected;
   // the factors are counted, not accumulated, so that the weakest one is reached exactly
   const std::size_t steps = std::size_t(std::floor((options.strongest_crease_factor - options.crease_factor) / options.crease_factor_step + 1e-9));
-  double fissure_height = 0, fissure_threshold = 0;
+  std::vector<std::pair<Eye_fissure, double>> widest_at_factor;  // with its threshold
+  double widest_span = 0;
   for(std::size_t step = 0; step <= steps; ++step) {
     Eye_fissure widest;
     const double factor = step == steps ? options.crease_factor : options.strongest_crease_factor - double(step) * options.crease_factor_step;
@@ -220,6 +228,13 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
       }
     }
     if(!widest.found()) continue;
+    widest_span = std::max(widest_span, best_span);
+    widest_at_factor.emplace_back(std::move(widest), threshold);
+  }
+  double fissure_height = 0, fissure_threshold = 0;
+  for(auto& [widest, threshold] : widest_at_factor) {
+    const double span = lateral(canonical[widest.outer]) - lateral(canonical[widest.inner]);
+    if(span < options.min_share_of_widest * widest_span) continue;
     // the fold between the lower lid and the cheek is concave too, and on a coarse mesh it can be the
     // more concave one: a weaker crease lying above the band of the one taken is the fissure
     const double height = 0.5 * (canonical[widest.inner].z() + canonical[widest.outer].z());
