@@ -59,7 +59,7 @@ struct Control_point_options {
   bool use_ear_shape = true;
   Ear_point_options ear_shape;
   /// the ear area's top and bottom are kept when both lie within this many nose lengths of the standing-out part.
-  double ear_shape_agreement = 0.25;
+  double ear_shape_agreement = 0.05;
 };
 
 /// \ingroup HF_head
@@ -348,7 +348,8 @@ inline std::vector<Face_opening> classify_face_openings(const std::vector<std::v
 /// corner of each eye as the feature vertices of the eye area farthest from and closest to the
 /// symmetry plane; the mouth corners as the lips' feature vertices farthest right and left; the
 /// top and bottom of each ear as the highest (at the apex of the helix's arc,
-/// `Ear_point_options::extreme_plateau`) and lowest feature vertex of its area at ear height,
+/// `Ear_point_options::extreme_plateau`) and lowest feature vertex of its area at ear height (at most
+/// `Ear_point_options::max_lobe_behind_top` L behind the top),
 /// unless that area is missing or one of them lies farther than `ear_shape_agreement` L from the
 /// part of the head side standing out of the skull (`find_ear_points()`): then that part's highest
 /// and lowest vertex. Eye and
@@ -523,7 +524,10 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
       if(problem.empty() && features.empty()) problem = "the " + side + " ear area has no feature vertex";
       if(problem.empty()) {
         top = internal::apex_of_extreme(canonical, features, 1, options.ear_shape.extreme_plateau * profile.nose_length);
-        bottom = extreme(features, [](const Eigen::Vector3d& c) { return -c.z(); });
+        // the lobe is level with or in front of the helix top, as in the shape rule: lower feature
+        // vertices farther back lie on the neck or the hair behind the ear
+        const double lobe_behind = canonical[top].y() - options.ear_shape.max_lobe_behind_top * profile.nose_length;
+        bottom = extreme(features, [&](const Eigen::Vector3d& c) { return c.y() >= lobe_behind ? -c.z() : -std::numeric_limits<double>::infinity(); });
       }
     }
     // the shape rule overrides an area that merged with hair or neck: its points then lie off the
