@@ -24,8 +24,8 @@ int head_command(const std::vector<std::string>& raw, const std::string& command
       {"frame", true, false, "auto (default): estimate the head frame"},
       {"separation", true, false, "nose_region (seed method 2, default) or distances (seed method 1)"},
       {"area-mode", true, false, "automatic (default: seed unless the head is detailed), seed (seed 000 §3.3's average threshold; with --k-rule seed_table its recipe exactly) or detailed"},
-      {"k-rule", true, false, "rings of the area morphology: automatic (default: the seed's table inside 8,000-13,000 vertices, "
-                              "else a radius of 0.17 head sizes), seed_table or radius"},
+      {"k-rule", true, false, "rings of the area morphology: automatic (default: the seed's table inside 8,000-13,000 vertices "
+                              "unless its areas form one component, else a radius of 0.17 head sizes), seed_table or radius"},
       {"k", true, false, "rings of the area morphology (overrides --k-rule)"},
       {"final-dilation", true, false, "rings of the final dilation, or off (default: the same k)"},
       {"step-pictures", false, false, "also write steps_1_curvature.png ... steps_5_landmarks.png, one per pipeline step"},

@@ -226,7 +226,8 @@ void write_head_outputs(const std::filesystem::path& output_directory, const std
        << ",\n \"frame\": " << frame_json(result.frame) << ",\n \"important_areas\": {\"mode\": \"" << area_mode_name(result.areas.mode)
        << "\", \"seed_share\": " << internal::json_number(result.areas.seed_share)
        << ", \"seed_surface_share\": " << internal::json_number(result.areas.seed_surface_share) << ", \"k\": " << result.areas.k
-       << ", \"k_rule\": \"" << result.areas.k_rule << "\", \"final_dilation_k\": " << result.areas.final_dilation_k
+       << ", \"k_rule\": \"" << result.areas.k_rule << "\", \"seed_table_merged\": " << (result.areas.seed_table_merged ? "true" : "false")
+       << ", \"final_dilation_k\": " << result.areas.final_dilation_k
        << ", \"threshold\": " << internal::json_number(result.areas.threshold) << ", \"thresholded\": " << result.areas.n_thresholded
        << ", \"selected\": " << result.areas.n_selected << ", \"components\": " << result.separation.n_components << "},\n \"areas\": {";
     for(int a = 0; a < number_of_head_areas; ++a)

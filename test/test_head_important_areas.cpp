@@ -10,6 +10,8 @@
 
 #include "mesh_template_instances.h"
 
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/subdivision_method_3.h>
 
 #include <gtest/gtest.h>
@@ -180,6 +182,46 @@ TEST(ImportantAreas, AutomaticNeighbourhoodKeepsTheSurfaceRadiusOnAFinerCopy)
   const Area_run table_run = areas_of(fine, seed_table);
   EXPECT_EQ(table_run.report.k, 15u);
   EXPECT_EQ(table_run.report.k_rule, "seed_table");
+}
+
+// Inside the seed's vertex range the automatic rule keeps its table only when the areas come out as
+// more than one component. On an isotropic remesh of mannequin-devil with 1.5x fewer vertices (10k)
+// the seed's average keeps 22 % of the surface rather than 2.4 %, and with k = 5 the whole head is
+// one component: the radius rule then runs, whose threshold keeps 8 % of the surface.
+TEST(ImportantAreas, AutomaticNeighbourhoodLeavesTheSeedTableWhenItsAreasMerge)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  const std::string path = std::string(HF_SAMPLES_DIR) + "/mannequin-devil.off";
+  if(!std::filesystem::exists(path)) GTEST_SKIP() << path << " is missing (run ./setup.sh samples)";
+  Mesh input;
+  HF::read_triangle_mesh(path, input);
+  Mesh coarse = input;
+  const double target_vertices = double(num_vertices(input)) / 1.5;
+  PMP::isotropic_remeshing(faces(coarse), std::sqrt(2 * PMP::area(coarse) / (std::sqrt(3.0) * target_vertices)), coarse,
+                           PMP::parameters::number_of_iterations(3));
+  coarse.collect_garbage();
+  ASSERT_GE(num_vertices(coarse), 8000u);
+  ASSERT_LE(num_vertices(coarse), 13000u);
+  auto regions_of = [](Mesh& mesh) {
+    auto selected = mesh.property_map<Mesh::Vertex_index, std::uint8_t>("v:hf_test_selected").first;
+    auto regions = mesh.add_property_map<Mesh::Vertex_index, std::int32_t>("v:hf_test_regions", -1).first;
+    return HF::label_vertex_regions(mesh, selected, regions);
+  };
+  HF::Important_area_options seed_table;
+  seed_table.neighbourhood = HF::Area_neighbourhood::seed_table;
+  const Area_run table_run = areas_of(coarse, seed_table);
+  EXPECT_EQ(table_run.report.k, 5u);
+  EXPECT_FALSE(table_run.report.seed_table_merged);
+  EXPECT_EQ(regions_of(coarse), 1u);
+  const Area_run automatic_run = areas_of(coarse, HF::Important_area_options{});
+  EXPECT_TRUE(automatic_run.report.seed_table_merged);
+  EXPECT_EQ(automatic_run.report.k_rule, "radius");
+  EXPECT_GE(regions_of(coarse), 3u);  // measured 3: the face and both ears
+  // the input keeps the table: five components
+  const Area_run input_run = areas_of(input, HF::Important_area_options{});
+  EXPECT_FALSE(input_run.report.seed_table_merged);
+  EXPECT_EQ(input_run.report.k_rule, "seed_table");
+  EXPECT_EQ(regions_of(input), 5u);
 }
 
 // The detailed mode's averaging is a radius too: 2 rings on the 8k WaltHead (0.10 head sizes),

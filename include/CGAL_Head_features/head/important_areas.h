@@ -11,6 +11,7 @@
 #include <CGAL_Head_features/internal/eigen_helpers.h>
 #include <CGAL_Head_features/selection/selection_morphology.h>
 #include <CGAL_Head_features/selection/vertex_evaluation.h>
+#include <CGAL_Head_features/selection/vertex_regions.h>
 #include <CGAL_Head_features/selection/vertex_selection.h>
 
 #include <CGAL/boost/graph/iterator.h>
@@ -28,7 +29,7 @@ namespace CGAL_Head_features {
 /// \ingroup HF_head
 /// how `detect_important_areas()` chooses the ring count k of its morphology.
 enum class Area_neighbourhood {
-  automatic,   ///< `seed_table` inside the seed's tested range (`seed_range_min`-`seed_range_max` vertices), `radius` outside it
+  automatic,   ///< `seed_table` inside the seed's tested range (`seed_range_min`-`seed_range_max` vertices) unless its areas form one component, `radius` otherwise
   seed_table,  ///< seed 000 §3.3: N <= 13,000 -> 5; N <= 20,000 -> 10; N > 20,000 -> 15
   radius       ///< k = round(radius * head size / mean edge length): the same surface distance at every resolution
 };
@@ -91,6 +92,9 @@ struct Important_area_options {
   /// radius agrees with the 0.17 head sizes above (5 rings of 0.033-0.050 head sizes on the 8k-13k
   /// sample heads; the table's 10 and 15 rings at 1.2x and 1.5x finer edges reach 1.6-2x farther).
   /// Below it, a 13k head remeshed to 6.9k kept k = 5 with 1.4x longer edges and its areas merged.
+  /// Inside it the table is kept only when its areas form more than one component: the seed's average
+  /// keeps 22 % of the vertices and of the surface of mannequin-devil's 10k isotropic copy (14 % and
+  /// 2.4 % as read), and the whole head merged into one.
   std::size_t seed_range_min = 8000, seed_range_max = 13000;
   /// the seed's final dilation; the user may turn it off or choose its k (0: the same k).
   bool final_dilation = true;
@@ -110,6 +114,7 @@ struct Important_area_report {
   unsigned final_dilation_k = 0;  ///< 0 when the dilation was off
   unsigned smoothing_rings = 0;   ///< rings of the detailed mode's averaging (0 in the seed mode)
   std::string k_rule;             ///< "explicit", "seed_table" or "radius"
+  bool seed_table_merged = false; ///< the automatic rule ran the seed's table, got one component and took the radius rule
   double mean_edge_length = 0;
   double threshold = 0;           ///< the threshold applied to the (seed: raw, detailed: averaged) evaluation
   std::size_t n_evaluated = 0;    ///< vertices with a finite evaluation
@@ -280,41 +285,55 @@ Important_area_report detect_important_areas(const TriangleMesh& tm, VertexCurva
 
   const std::size_t n = vertices(tm).size();
   const bool in_seed_range = n >= options.seed_range_min && n <= options.seed_range_max;
-  if(options.k > 0) {
-    report.k = options.k;
-    report.k_rule = "explicit";
-  } else if(options.neighbourhood == Area_neighbourhood::seed_table ||
-            (options.neighbourhood == Area_neighbourhood::automatic && in_seed_range)) {
-    report.k = seed_neighbourhood_k(n);
-    report.k_rule = "seed_table";
-  } else {
-    report.k = rings_of(options.radius);
-    report.k_rule = "radius";
-  }
-  if(options.mode == Area_mode::automatic && report.mode == Area_mode::seed && report.k_rule == "radius" &&
-     options.radius_surface_share > 0) {
-    report.threshold = internal::upper_quantile_of_area(tm, area, values, options.radius_surface_share);
-    report.n_thresholded = select_vertices(tm, values, Threshold::at_least(report.threshold), selection);
-  }
-  report.final_dilation_k = options.final_dilation ? (options.final_dilation_k ? options.final_dilation_k : report.k) : 0;
+  const double average = report.threshold;
+  bool selection_is_average = true;  // `selection` holds the average threshold's vertices
+  auto select_and_close = [&](bool seed_table) {
+    if(options.k > 0) {
+      report.k = options.k;
+      report.k_rule = "explicit";
+    } else if(seed_table) {
+      report.k = seed_neighbourhood_k(n);
+      report.k_rule = "seed_table";
+    } else {
+      report.k = rings_of(options.radius);
+      report.k_rule = "radius";
+    }
+    report.threshold = average;
+    if(options.mode == Area_mode::automatic && report.mode == Area_mode::seed && report.k_rule == "radius" &&
+       options.radius_surface_share > 0)
+      report.threshold = internal::upper_quantile_of_area(tm, area, values, options.radius_surface_share);
+    if(report.threshold != average || !selection_is_average)
+      report.n_thresholded = select_vertices(tm, values, Threshold::at_least(report.threshold), selection);
+    selection_is_average = false;
+    report.final_dilation_k = options.final_dilation ? (options.final_dilation_k ? options.final_dilation_k : report.k) : 0;
 
-  if(report.mode == Area_mode::detailed) {
-    if(!(options.detailed_share > 0 && options.detailed_share < 1))
-      throw Invalid_input("detect_important_areas: the detailed share must lie in (0, 1)");
-    if(!(options.detailed_smoothing_radius > 0)) throw Invalid_input("detect_important_areas: the smoothing radius must be positive");
-    report.smoothing_rings = options.detailed_smoothing_rings ? options.detailed_smoothing_rings : rings_of(options.detailed_smoothing_radius);
-    auto smoothed = get(CGAL::dynamic_vertex_property_t<double>(), tm);
-    internal::average_over_rings(tm, values, report.smoothing_rings, smoothed);
-    report.threshold = options.share_of_area ? internal::upper_quantile_of_area(tm, area, smoothed, options.detailed_share)
-                                             : internal::upper_quantile(tm, smoothed, options.detailed_share);
-    report.n_thresholded = select_vertices(tm, smoothed, Threshold::at_least(report.threshold), selection);
-  }
+    if(report.mode == Area_mode::detailed) {
+      if(!(options.detailed_share > 0 && options.detailed_share < 1))
+        throw Invalid_input("detect_important_areas: the detailed share must lie in (0, 1)");
+      if(!(options.detailed_smoothing_radius > 0)) throw Invalid_input("detect_important_areas: the smoothing radius must be positive");
+      report.smoothing_rings = options.detailed_smoothing_rings ? options.detailed_smoothing_rings : rings_of(options.detailed_smoothing_radius);
+      auto smoothed = get(CGAL::dynamic_vertex_property_t<double>(), tm);
+      internal::average_over_rings(tm, values, report.smoothing_rings, smoothed);
+      report.threshold = options.share_of_area ? internal::upper_quantile_of_area(tm, area, smoothed, options.detailed_share)
+                                               : internal::upper_quantile(tm, smoothed, options.detailed_share);
+      report.n_thresholded = select_vertices(tm, smoothed, Threshold::at_least(report.threshold), selection);
+    }
 
-  const std::vector<Morphology_op> ops{{Morphology_kind::close, report.k},
-                                       {Morphology_kind::open, report.k},
-                                       {Morphology_kind::close, report.k}};
-  report.n_selected = apply_morphology(tm, selection, ops);
-  if(report.final_dilation_k > 0) report.n_selected = dilate_vertex_selection(tm, selection, report.final_dilation_k);
+    const std::vector<Morphology_op> ops{{Morphology_kind::close, report.k},
+                                         {Morphology_kind::open, report.k},
+                                         {Morphology_kind::close, report.k}};
+    report.n_selected = apply_morphology(tm, selection, ops);
+    if(report.final_dilation_k > 0) report.n_selected = dilate_vertex_selection(tm, selection, report.final_dilation_k);
+  };
+  const bool automatic_table = options.k == 0 && options.neighbourhood == Area_neighbourhood::automatic && in_seed_range;
+  select_and_close(options.neighbourhood == Area_neighbourhood::seed_table || automatic_table);
+  if(automatic_table) {
+    auto regions = get(CGAL::dynamic_vertex_property_t<std::int32_t>(), tm);
+    if(label_vertex_regions(tm, selection, regions) == 1) {
+      report.seed_table_merged = true;
+      select_and_close(false);
+    }
+  }
   return report;
 }
 
