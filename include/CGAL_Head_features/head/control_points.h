@@ -55,10 +55,10 @@ struct Control_point_options {
   /// shallower than this share of its depth on the midline.
   double lip_line_end_depth = 0.1;
   /// look for each ear also as the part of the head side standing out of the skull (`find_ear_points()`),
-  /// used when the ear area is missing or its top / bottom lies off that part.
+  /// used when the ear area is missing and for its top or bottom where that lies off the part.
   bool use_ear_shape = true;
   Ear_point_options ear_shape;
-  /// the ear area's top and bottom are kept when both lie within this many nose lengths of the standing-out part.
+  /// the ear area's top or bottom is kept when it lies within this many nose lengths of the standing-out part.
   double ear_shape_agreement = 0.05;
 };
 
@@ -350,9 +350,9 @@ inline std::vector<Face_opening> classify_face_openings(const std::vector<std::v
 /// top and bottom of each ear as the highest (at the apex of the helix's arc,
 /// `Ear_point_options::extreme_plateau`) and lowest feature vertex of its area at ear height (at most
 /// `Ear_point_options::max_lobe_behind_top` L behind the top),
-/// unless that area is missing or one of them lies farther than `ear_shape_agreement` L from the
-/// part of the head side standing out of the skull (`find_ear_points()`): then that part's highest
-/// and lowest vertex. Eye and
+/// each replaced by the highest or lowest vertex of the part of the head side standing out of the
+/// skull (`find_ear_points()`) when it lies farther than `ear_shape_agreement` L from that part
+/// (both when the area is missing). Eye and
 /// mouth openings (`classify_face_openings()`) take precedence: their lateral ends are the
 /// corners; a mouth opening's end moves on along the concave lip crease (as below) by up to
 /// `mouth_corner_reach` L, within 0.1 L of its height and at most half as high or low as it lies
@@ -541,7 +541,14 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
           for(std::size_t i : shape.part) nearest = std::min(nearest, (canonical[i] - canonical[v]).squaredNorm());
           return std::sqrt(nearest) > options.ear_shape_agreement * profile.nose_length;
         };
-        if(top == Face_profile::no_vertex || off_part(top) || off_part(bottom)) top = shape.top, bottom = shape.bottom;
+        // each end is checked on its own: on mannequin-devil's coarse copies the area's bottom strays onto
+        // the jaw while its top is on the helix, and the part's top lies on the head side above it
+        if(top == Face_profile::no_vertex) {
+          top = shape.top, bottom = shape.bottom;
+        } else {
+          if(off_part(top)) top = shape.top;
+          if(off_part(bottom)) bottom = shape.bottom;
+        }
       } else if(top == Face_profile::no_vertex) {
         problem += "; " + shape.problem;
       }
