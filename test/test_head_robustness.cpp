@@ -90,13 +90,14 @@ struct Resolution {
   unsigned k = 0;
   std::string k_rule;
   HF::Landmark_set landmarks;
+  bool seed_table_merged = false;
 };
 
 Resolution run_at(const std::string& name, const Mesh& mesh)
 {
   const HF::Head_pipeline_result result = HF::run_head_pipeline(mesh);
   EXPECT_TRUE(result.frame.found) << name << ": " << result.frame.reason;
-  return {name, mesh.number_of_vertices(), result.areas.k, result.areas.k_rule, result.landmarks};
+  return {name, mesh.number_of_vertices(), result.areas.k, result.areas.k_rule, result.landmarks, result.areas.seed_table_merged};
 }
 
 // the mean of the spreads (IODs) over the landmarks found at every resolution
@@ -115,7 +116,7 @@ std::map<std::string, double> print_resolution_table(const std::string& head, co
   std::set<std::string> names;
   for(const auto& r : runs)
     for(const auto& l : r.landmarks.landmarks) names.insert(l.name);
-  std::printf("== %s at three resolutions, landmark distances in %% IOD (IOD %.3f)\n", head.c_str(), iod);
+  std::printf("== %s at %zu resolutions, landmark distances in %% IOD (IOD %.3f)\n", head.c_str(), runs.size(), iod);
   std::printf("   %-26s", "landmark");
   for(std::size_t i = 0; i < runs.size(); ++i)
     for(std::size_t j = i + 1; j < runs.size(); ++j) std::printf(" %9s", (runs[i].name.substr(0, 4) + "-" + runs[j].name.substr(0, 4)).c_str());
@@ -232,9 +233,10 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   // at that vertex, where the coarse copy's crease stops up to an edge short)
   for(const char* name : {"right_eye_outer", "left_eye_outer"}) EXPECT_LT(spread_of(spread, name), 0.10) << name;
   for(const char* name : {"right_ear_bottom", "left_ear_bottom"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
-  // the ear tops at the apex of the helix's flat arc: 3.2 / 10.8 % (15.6 / 12.5 as the highest vertex)
-  EXPECT_LT(spread_of(spread, "right_ear_top"), 0.05);
-  EXPECT_LT(spread_of(spread, "left_ear_top"), 0.15);
+  // the ear tops at the apex of the helix's flat arc: 3.2 / 3.2 % (15.6 / 12.5 as the highest vertex; the
+  // left one 10.8 when an area bottom off the part standing out of the skull replaced the area's top on
+  // the helix too, by the part's top on the head side above it)
+  for(const char* name : {"right_ear_top", "left_ear_top"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   // the closed mouth's lip line is the stomion of each profile, refined to the bottom of its groove
   // (measured 4.6 % on the midline, 3.6 / 8.4 at the sides; 4.1 and 4.0 / 10.2 on a slab's vertices,
   // 3.3 and 7.3 / 10.1 at the dip's front vertex; the two margin paths it replaced were 23-30 % apart)
@@ -271,7 +273,8 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
         const std::string name = std::string(side) + "_eye_" + lid + "_lid_" + p.suffix;
         EXPECT_LT(spread_of(spread, name), 0.13) << name;
       }
-  // all 53: measured 4.59 % on average, 31 within 5 % (4.71 and 30 with the midline points anywhere
+  // all 53: measured 4.34 % on average, 33 within 5 % (4.59 and 31 with the ear's top and bottom replaced
+  // together by the part's; 4.71 and 30 with the midline points anywhere
   // across the band; 5.12 and 26 with the second lid margin beside the first; 5.21 and 24 with the lower back points as feature
   // vertices; 5.29 and 23 with the subnasale as the height-binned
   // profile's corner; 5.15 and 24 with the ear middles as the area's
@@ -281,12 +284,11 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   // the surface and the lip profiles on the plane's cut, 6.24 before the outer corners' threshold
   // crossing); the right lids 5.7-9.2 (12.2-16.3 before the fissure above the fold,
   // 8.5-13.2 as the margin vertex nearest the plane, 7.6-10.4 before the crossing). The ear middles
-  // (seen from the side) follow the midpoint of their top and bottom: right 3.4 % (top and bottom 3.1 /
-  // 3.5 apart), left 8.3 (its top 10.8); 0.6 / 3.7 as the area's point nearest the midpoint, 3.9 / 5.4 as
-  // its vertex nearest it
-  EXPECT_LT(mean_spread(spread), 0.066);
-  EXPECT_LT(spread_of(spread, "right_ear_middle"), 0.05);
-  EXPECT_LT(spread_of(spread, "left_ear_middle"), 0.09);
+  // (seen from the side) follow the midpoint of their top and bottom: right 3.4 % (top and bottom 3.2 /
+  // 3.5 apart), left 2.4 (8.3 with its top 10.8); 0.6 / 3.7 as the area's point nearest the midpoint,
+  // 3.9 / 5.4 as its vertex nearest it
+  EXPECT_LT(mean_spread(spread), 0.062);
+  for(const char* name : {"right_ear_middle", "left_ear_middle"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   for(const char* name : {"nose_middle", "nose_bridge"}) EXPECT_LT(spread_of(spread, name), 0.065) << name;
   for(const char* side : {"right", "left"})
     for(const char* line : {"upper_lip_bottom_", "lower_lip_top_"}) EXPECT_LT(spread_of(spread, line + std::string(side)), 0.15) << line << side;
@@ -348,7 +350,9 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   // nose-area feature vertex farthest lateral plus down, which on the 2.25x copy, whose nostrils are
   // three-vertex holes, lay on the alar crease; 16.7 / 8.3 before the depth bound)
   for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
-  // the ear tops at the apex of the helix's arc: 11.6 / 8.5 % (12.5 / 9.8 as the highest vertex)
+  // the ear tops at the apex of the helix's arc: 11.6 / 10.4 % (12.5 / 9.8 as the highest vertex; the
+  // left one 8.5 when the area's top, on the part standing out of the skull, was replaced by the part's
+  // along with an area bottom off it)
   for(const char* name : {"right_ear_top", "left_ear_top"}) EXPECT_LT(spread_of(spread, name), 0.165) << name;
   // the ear area merged with the hair: only its part in the auricle's box counts (left upper back
   // 3.7 %, 23 % before the box); where the top or bottom came from the ear's shape, the part standing
@@ -381,7 +385,8 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   // the lower back points on the auricle's outline at half its peak protrusion: 5.6 / 2.4 % (13.9 / 14.1
   // as the ear feature vertex farthest back, which jumped between the rim and the sulcus behind it)
   for(const char* name : {"right_ear_lower_back", "left_ear_lower_back"}) EXPECT_LT(spread_of(spread, name), 0.08) << name;
-  // all 53: measured 3.14 % on average, 47 within 5 % (3.18 and 47 with the midline points anywhere
+  // all 53: measured 3.18 % on average, 47 within 5 % (3.14 and 47 with the ear's top and bottom replaced
+  // together by the part's; 3.18 and 47 with the midline points anywhere
   // across the band; 3.56 and 46 with the lower back points as feature
   // vertices; 3.61 and 45 with the columella half way to the
   // nose base; 3.69 and 44 with the subnasale as the
@@ -402,6 +407,72 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   for(std::size_t i : {1, 2}) EXPECT_EQ(runs[i].k_rule, "radius") << runs[i].name;
   EXPECT_EQ(runs[1].k, 7u);  // 0.17 head sizes / 0.0240
   EXPECT_EQ(runs[2].k, 3u);  // 0.17 / 0.0598
+}
+
+// Two more resolutions. mannequin-devil's isotropic copy with 1.5x fewer vertices (10.1k, inside the
+// seed's 8k-13k, where the automatic rule keeps the seed's table unless its areas merge) next to the
+// input and its Loop copy; measured before the rules this locks in: outer eye corners 24.2 / 21.3 %
+// IOD apart (the strongest crease factor kept a 0.45 L fragment of the fissure, 0.81-0.97 L at the
+// weaker ones), ear tops 22.5 / 16.4 (the seed's table merged the whole head into one component, and
+// the ears came from the part standing out of the skull, whose top lies above the helix), all 53
+// 8.69 % on average, 15 within 5 %. Bounds: the measured spreads with about 1.4x margin.
+TEST(HeadRobustness, MannequinLandmarksAgreeWithACopyInsideTheSeedRange)
+{
+  if(!fs::exists(mannequin_path)) GTEST_SKIP() << mannequin_path << " is missing (run ./setup.sh samples)";
+  if(!hf_test::ground_truth_present("mannequin-devil"))
+    GTEST_SKIP() << "mannequin-devil.landmarks.json is missing (/work/shared/data): no IOD to measure in";
+  const double iod = ground_truth_iod("mannequin-devil");
+  const Mesh input = read_mesh(mannequin_path);
+  const std::vector<Resolution> runs{run_at("input", input), run_at("loop", loop_subdivided(input, 1)),
+                                     run_at("remeshed", isotropically_remeshed(input, 1.5))};
+  std::vector<std::string> not_everywhere;
+  const auto spread = print_resolution_table("mannequin-devil", runs, iod, not_everywhere);
+  EXPECT_TRUE(not_everywhere.empty());
+  ASSERT_GE(runs[2].vertices, 8000u);
+  ASSERT_LE(runs[2].vertices, 13000u);
+  EXPECT_TRUE(runs[2].seed_table_merged);
+  EXPECT_EQ(runs[2].k_rule, "radius");
+  EXPECT_FALSE(runs[0].seed_table_merged);
+  // measured: outer corners 2.9 / 1.6 %, inner 4.9 / 2.8, ear tops 3.4 / 3.3, bottoms 2.6 / 3.7
+  for(const char* name : {"right_eye_outer", "left_eye_outer"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
+  for(const char* name : {"right_eye_inner", "left_eye_inner"}) EXPECT_LT(spread_of(spread, name), 0.07) << name;
+  for(const char* name : {"right_ear_top", "left_ear_top", "right_ear_bottom", "left_ear_bottom"})
+    EXPECT_LT(spread_of(spread, name), 0.05) << name;
+  // the nose tip 5.0 %, chin 2.4, mouth corners 5.4 / 6.5; all 53 3.92 % on average, 39 within 5 %
+  EXPECT_LT(spread_of(spread, "nose_tip"), 0.07);
+  EXPECT_LT(spread_of(spread, "chin"), 0.05);
+  for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(spread_of(spread, name), 0.09) << name;
+  EXPECT_LT(mean_spread(spread), 0.055);
+}
+
+// WaltHead's Loop copy subdivided again (130k vertices) next to the input and its first Loop copy.
+// There the detailed mode's ear areas are found (at 8k and 32k the ears came from the part standing
+// out of the skull) and their lowest feature vertex lay on the neck behind the lobe: ear bottoms 54 /
+// 36 % IOD apart and the ear middles, which follow them, 27 / 22 before the bottom had to lie at most
+// `max_lobe_behind_top` behind the top and within 0.05 L of the part (0.25 before); all 53 3.87 % on
+// average, 46 within 5 %.
+TEST(HeadRobustness, WaltHeadLandmarksAgreeWithItsTwiceSubdividedCopy)
+{
+  if(!fs::exists(walt_path)) GTEST_SKIP() << walt_path << " is missing (/work/shared/data)";
+  const double iod = ground_truth_iod("WaltHead");
+  ASSERT_GT(iod, 0);
+  const Mesh input = read_mesh(walt_path);
+  const Mesh loop = loop_subdivided(input, 1);
+  const std::vector<Resolution> runs{run_at("input", input), run_at("loop", loop), run_at("loop2", loop_subdivided(loop, 1))};
+  std::vector<std::string> not_everywhere;
+  const auto spread = print_resolution_table("WaltHead", runs, iod, not_everywhere);
+  EXPECT_TRUE(not_everywhere.empty());
+  EXPECT_EQ(runs[2].k_rule, "radius");
+  // measured: ear bottoms 2.9 / 4.0 %, middles 0.4 / 1.7; the right ear top 7.6 (the helix's flat arc),
+  // the left 3.4; all 53 1.37 % on average, 51 within 5 %
+  for(const char* name : {"right_ear_bottom", "left_ear_bottom", "right_ear_middle", "left_ear_middle"})
+    EXPECT_LT(spread_of(spread, name), 0.055) << name;
+  EXPECT_LT(spread_of(spread, "right_ear_top"), 0.11);
+  EXPECT_LT(spread_of(spread, "left_ear_top"), 0.05);
+  std::size_t within_bar = 0;
+  for(const auto& entry : spread) within_bar += entry.second < 0.05;
+  EXPECT_GE(within_bar, 49u);
+  EXPECT_LT(mean_spread(spread), 0.02);
 }
 
 // The same surface with the input's mean edge length but an isotropic triangulation: the face keeps
