@@ -293,13 +293,11 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   for(const char* side : {"right", "left"})
     for(const char* line : {"upper_lip_bottom_", "lower_lip_top_"}) EXPECT_LT(spread_of(spread, line + std::string(side)), 0.15) << line << side;
   for(const char* name : {"lower_lip_bottom_right", "lower_lip_bottom_mid", "lower_lip_bottom_left"}) EXPECT_LT(spread_of(spread, name), 0.085) << name;
-  // against the ground truth: the input and its Loop copy meet the median bar (measured 4.97
-  // and 4.18 %; 4.74 and 3.96 with the outer corners at the crease's last vertex), the isotropic copy
-  // does not (5.21 %; 6.7 at that vertex, 6.9 before the fissure above the fold)
+  // against the ground truth every resolution meets the median bar: measured 4.97, 4.60 and
+  // 4.51 % (the isotropic copy 6.7 with the outer corners at the crease's last vertex, 6.9 before the
+  // fissure above the fold)
   const std::vector<double> medians = medians_against_truth("mannequin-devil", runs);
-  EXPECT_LE(medians[0], 0.05);
-  EXPECT_LE(medians[1], 0.05);
-  EXPECT_LT(medians[2], 0.07);
+  for(double median : medians) EXPECT_LE(median, 0.05);
   for(const auto& r : runs) EXPECT_TRUE(r.landmarks.missing.empty()) << r.name;
   EXPECT_EQ(runs[0].landmarks.landmarks.size(), runs[1].landmarks.landmarks.size()) << "input vs Loop-subdivided";
   EXPECT_EQ(runs[0].k_rule, "seed_table");
@@ -397,7 +395,7 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   // rim, the nostrils' depth bound and the ridge's surface points; 4.9 before the lid and lip line
   // points on the rim's edges, the ear middle on the surface and the lip profiles on the plane's cut)
   EXPECT_LT(mean_spread(spread), 0.04);
-  // against the ground truth every resolution meets the median bar (measured 0.87, 1.37, 3.42 %;
+  // against the ground truth every resolution meets the median bar (measured 0.87, 0.89, 2.95 %;
   // the annotations are vertices, the lid and lip points surface points now)
   if(hf_test::ground_truth_present("WaltHead")) {
     for(double median : medians_against_truth("WaltHead", runs)) EXPECT_LE(median, 0.05);
