@@ -237,23 +237,27 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   // left one 10.8 when an area bottom off the part standing out of the skull replaced the area's top on
   // the helix too, by the part's top on the head side above it)
   for(const char* name : {"right_ear_top", "left_ear_top"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
-  // the closed mouth's lip line is the stomion of each profile, refined to the bottom of its groove
-  // (measured 4.6 % on the midline, 3.6 / 8.4 at the sides; 4.1 and 4.0 / 10.2 on a slab's vertices,
-  // 3.3 and 7.3 / 10.1 at the dip's front vertex; the two margin paths it replaced were 23-30 % apart)
-  // and the lower vermilion border stays above the labiomental fold (2.3-6.1 %; 2.8-8.2 on a slab's
-  // vertices, 1.4-6.5 before the refinement)
+  // the closed mouth's lip line is the stomion of each profile, the groove's deepest point within a
+  // bin of its deepest bin (measured 3.0 % on the midline, 4.6 / 3.0 at the sides; 3.2 and 4.2 / 6.8
+  // at the parabola's bottom through the bins' fronts, which lie on the upper lip's overhang where the
+  // groove is narrower than a bin; 4.1 and 4.0 / 10.2 on a slab's vertices; the two margin paths it
+  // replaced were 23-30 % apart) and the lower vermilion border stays above the labiomental fold,
+  // skipping the groove's bin (2.3-6.2 %; 17.8 on the left without the skip, where the overhang lies
+  // level with the groove's bottom; 2.8-8.2 on a slab's vertices)
   for(const char* name : {"upper_lip_bottom_mid", "lower_lip_top_mid"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   // the nostrils stay out of the columella's reach: measured 5.3 / 4.6 % (the Loop copy's right one
   // lay on the upper lip below the low nose base before, 16.5 %; 7.7 before the right eye's fissure
   // rule, whose inner corner bounds the nose's half width)
   for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(spread_of(spread, name), 0.075) << name;
   // the upper vermilion border is the profile point farthest in front of the chord from the lip's edge to
-  // the nose base: measured 5.7 / 3.3 / 2.4 % (right / mid / left; 7.0 / 3.5 / 2.0 on a slab's vertices
-  // rather than the plane's cut, 7.0 / 13.5 / 18.0 as the most forward vertex before the deepest dip).
+  // the nose base: measured 5.3 / 4.9 / 2.4 % (right / mid / left; 5.7 / 3.3 / 2.4 with the stomion, the
+  // chord's lower end, at the parabola's bottom; 7.0 / 3.5 / 2.0 on a slab's vertices rather than the
+  // plane's cut, 7.0 / 13.5 / 18.0 as the most forward vertex before the deepest dip).
   // The plane at t = 1/4 crosses the right fang below the lip's overhang, so the profile has two
   // prominences; with the nose base in the sulcus of the lip (above) the chord's end moved with the
   // sampling and the right point took one or the other, 15.8 % apart
-  for(const char* name : {"upper_lip_top_mid", "upper_lip_top_left"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
+  EXPECT_LT(spread_of(spread, "upper_lip_top_left"), 0.05);
+  EXPECT_LT(spread_of(spread, "upper_lip_top_mid"), 0.07);
   EXPECT_LT(spread_of(spread, "upper_lip_top_right"), 0.08);
   // the subnasale seen from in front and below, between the profile's vertices: 2.2 % (6.3 as the
   // height-binned profile's corner, Face_profile::nose_base)
@@ -273,8 +277,8 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
         const std::string name = std::string(side) + "_eye_" + lid + "_lid_" + p.suffix;
         EXPECT_LT(spread_of(spread, name), 0.13) << name;
       }
-  // all 53: measured 4.34 % on average, 33 within 5 % (4.59 and 31 with the ear's top and bottom replaced
-  // together by the part's; 4.71 and 30 with the midline points anywhere
+  // all 53: measured 4.22 % on average, 35 within 5 % (4.34 and 33 with the stomion at the parabola's
+  // bottom through the bins' fronts; 4.59 and 31 with the ear's top and bottom replaced together by the part's; 4.71 and 30 with the midline points anywhere
   // across the band; 5.12 and 26 with the second lid margin beside the first; 5.21 and 24 with the lower back points as feature
   // vertices; 5.29 and 23 with the subnasale as the height-binned
   // profile's corner; 5.15 and 24 with the ear middles as the area's
@@ -287,11 +291,11 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   // (seen from the side) follow the midpoint of their top and bottom: right 3.4 % (top and bottom 3.2 /
   // 3.5 apart), left 2.4 (8.3 with its top 10.8); 0.6 / 3.7 as the area's point nearest the midpoint,
   // 3.9 / 5.4 as its vertex nearest it
-  EXPECT_LT(mean_spread(spread), 0.062);
+  EXPECT_LT(mean_spread(spread), 0.06);
   for(const char* name : {"right_ear_middle", "left_ear_middle"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   for(const char* name : {"nose_middle", "nose_bridge"}) EXPECT_LT(spread_of(spread, name), 0.065) << name;
   for(const char* side : {"right", "left"})
-    for(const char* line : {"upper_lip_bottom_", "lower_lip_top_"}) EXPECT_LT(spread_of(spread, line + std::string(side)), 0.15) << line << side;
+    for(const char* line : {"upper_lip_bottom_", "lower_lip_top_"}) EXPECT_LT(spread_of(spread, line + std::string(side)), 0.065) << line << side;
   for(const char* name : {"lower_lip_bottom_right", "lower_lip_bottom_mid", "lower_lip_bottom_left"}) EXPECT_LT(spread_of(spread, name), 0.085) << name;
   // against the ground truth every resolution meets the median bar: measured 4.97, 4.60 and
   // 4.51 % (the isotropic copy 6.7 with the outer corners at the crease's last vertex, 6.9 before the
@@ -436,7 +440,11 @@ TEST(HeadRobustness, MannequinLandmarksAgreeWithACopyInsideTheSeedRange)
   for(const char* name : {"right_eye_inner", "left_eye_inner"}) EXPECT_LT(spread_of(spread, name), 0.07) << name;
   for(const char* name : {"right_ear_top", "left_ear_top", "right_ear_bottom", "left_ear_bottom"})
     EXPECT_LT(spread_of(spread, name), 0.05) << name;
-  // the nose tip 5.0 %, chin 2.4, mouth corners 5.4 / 6.5; all 53 3.92 % on average, 39 within 5 %
+  // the stomion at the groove's bottom: 2.8 % on the midline, 4.2 / 5.4 at the sides (9.6 on the left
+  // at the parabola's bottom through the bins' fronts)
+  for(const char* side : {"right", "left", "mid"}) EXPECT_LT(spread_of(spread, std::string("upper_lip_bottom_") + side), 0.075) << side;
+  // the nose tip 5.0 %, chin 2.4, mouth corners 5.4 / 6.5; all 53 3.74 % on average, 39 within 5 %
+  // (3.92 with the stomion at the parabola's bottom)
   EXPECT_LT(spread_of(spread, "nose_tip"), 0.07);
   EXPECT_LT(spread_of(spread, "chin"), 0.05);
   for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(spread_of(spread, name), 0.09) << name;

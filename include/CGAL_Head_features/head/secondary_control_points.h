@@ -784,7 +784,17 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
         const internal::Front_profile across = internal::front_profile(at, in_plane, bottom, top, bin);
         auto bin_of = [&](double z) { return std::size_t(std::max(0.0, (z - bottom) / bin)); };
         const std::size_t dip = internal::deepest_valley_bin(across.front, 0, bin_of(line_height - window), bin_of(line_height + window) + 1);
-        if(dip != across.front.size()) upper_hit = lower_hit = hit_of(internal::valley_bottom_vertex(across, across.vertex[dip], at, in_plane));
+        if(dip != across.front.size()) {
+          // the groove's bottom: its deepest profile point within a bin of the dip's. A closed mouth's
+          // groove is narrower than a bin where the upper lip overhangs: its bins' fronts lie on the
+          // overhang's underside, and the parabola through them put the mannequin's stomion at t = 3/4
+          // on the lower lip 0.09 mouth widths below the groove on the input and at it on the Loop copy
+          const double low = across.z0 + (double(dip) - 1) * across.bin, high = across.z0 + (double(dip) + 2) * across.bin;
+          std::size_t deepest = none;
+          for(std::size_t k : in_plane)
+            if(at[k].z() >= low && at[k].z() < high && (deepest == none || at[k].y() < at[deepest].y())) deepest = k;
+          upper_hit = lower_hit = hit_of(deepest);
+        }
       }
       if(upper_hit.vertex == none) {
         upper_hit = internal::margin_point_at(m, margins, margins.upper, p.t);
@@ -818,8 +828,15 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       };
       auto lower_vermilion = [&](const std::vector<std::size_t>& front) {
         const std::size_t fold = internal::deepest_dip_beyond_lip(at, front, !open_mouth);
+        // on a closed mouth the first filled bin is the groove, whose front can be the upper lip's
+        // overhang level with the groove's bottom
+        std::size_t first = 0;
+        if(!open_mouth) {
+          while(first < front.size() && front[first] == none) ++first;
+          ++first;
+        }
         std::size_t best = none;
-        for(std::size_t k = 0; k < fold; ++k)
+        for(std::size_t k = first; k < fold; ++k)
           if(front[k] != none && (best == none || at[front[k]].y() > at[best].y())) best = front[k];
         return best;
       };
