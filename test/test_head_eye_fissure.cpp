@@ -134,6 +134,26 @@ TEST(EyeFissure, StrongFragmentOfAWiderCreaseIsNotTheFissure)
   EXPECT_NEAR(g.canonical[fragment.outer].x(), 0.75, 2 * diagonal);
 }
 
+// a field linear along the edges crosses its threshold where the linear interpolation says, on every
+// edge leaving the vertex toward higher values; the crossing kept is the one scoring highest
+TEST(EyeFissure, ThresholdCrossingOfALinearFieldIsExact)
+{
+  const Grooved_face g = make_grooved_face();
+  std::vector<double> x_of(g.canonical.size());
+  for(std::size_t i = 0; i < x_of.size(); ++i) x_of[i] = g.canonical[i].x();
+  // a grid vertex at x = 0.5, z = -0.1 (columns and rows every h = 0.02)
+  const auto v = *std::find_if(g.mesh.vertices().begin(), g.mesh.vertices().end(), [&](Mesh::Vertex_index u) {
+    return std::abs(g.canonical[u.idx()].x() - 0.5) < 1e-9 && std::abs(g.canonical[u.idx()].z() + 0.1) < 1e-9;
+  });
+  const auto rightward = [](const Eigen::Vector3d& c) { return c.x(); };
+  const Eigen::Vector3d crossing = HF::internal::farthest_threshold_crossing(g.mesh, v, g.canonical, x_of, 0.515, rightward);
+  EXPECT_NEAR(crossing.x(), 0.515, 1e-12);
+  EXPECT_NEAR(crossing.z(), -0.1, g.h);  // on one of the edges to the next column
+  // no crossing scores higher toward -x: the vertex itself
+  const auto leftward = [](const Eigen::Vector3d& c) { return -c.x(); };
+  EXPECT_EQ(HF::internal::farthest_threshold_crossing(g.mesh, v, g.canonical, x_of, 0.515, leftward), g.canonical[v.idx()]);
+}
+
 TEST(EyeFissure, MirroredGrooveIsTheLeftEye)
 {
   Grooved_face g = make_grooved_face();

@@ -443,12 +443,14 @@ TEST(HeadRobustness, MannequinLandmarksAgreeWithACopyInsideTheSeedRange)
   // the stomion at the groove's bottom: 2.8 % on the midline, 4.2 / 5.4 at the sides (9.6 on the left
   // at the parabola's bottom through the bins' fronts)
   for(const char* side : {"right", "left", "mid"}) EXPECT_LT(spread_of(spread, std::string("upper_lip_bottom_") + side), 0.075) << side;
-  // the nose tip 5.0 %, chin 2.4, mouth corners 5.4 / 6.5; all 53 3.74 % on average, 39 within 5 %
-  // (3.92 with the stomion at the parabola's bottom)
+  // the nose tip 5.0 %, chin 2.4, mouth corners 4.8 / 5.9 (this copy alone takes them from the lip
+  // crease; 5.4 / 6.5 at the crease's end vertices rather than its threshold crossings); all 53 3.66 %
+  // on average, 43 within 5 % (3.74 and 39 at the end vertices, 3.92 and 39 with the stomion at the
+  // parabola's bottom)
   EXPECT_LT(spread_of(spread, "nose_tip"), 0.07);
   EXPECT_LT(spread_of(spread, "chin"), 0.05);
-  for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(spread_of(spread, name), 0.09) << name;
-  EXPECT_LT(mean_spread(spread), 0.055);
+  for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(spread_of(spread, name), 0.085) << name;
+  EXPECT_LT(mean_spread(spread), 0.052);
 }
 
 // WaltHead's Loop copy subdivided again (130k vertices) next to the input and its first Loop copy.

@@ -359,8 +359,9 @@ inline std::vector<Face_opening> classify_face_openings(const std::vector<std::v
 /// beyond, where the rim stops short of the commissure. Without a mouth opening and with `signed_mean_curvature` given, the mouth corners
 /// are the lateral ends of the lip crease: the concave vertices (H < 0, |H| at least the window's
 /// mean |H|) in the window between the nose base and half way down to the chin, within one nose
-/// length of the midline, forming the component that crosses the midline and spans widest.
-/// Without a crease, they are the lateral ends of the lip line: in the front depth map (most
+/// length of the midline, forming the component that crosses the midline and spans widest; each
+/// corner is where H, linear along the edges, crosses that threshold beyond the end vertex (the
+/// `vertex` stays the end vertex). Without a crease, they are the lateral ends of the lip line: in the front depth map (most
 /// forward canonical y per cell, of the vertices at most 0.7 head sizes behind the tip) between
 /// the nose base and 3/4 of the way to the chin, the valley
 /// between the lips is followed from the midline outwards until its depth falls below
@@ -478,8 +479,18 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
     add("right_mouth_corner", corners[0], "lips");
     add("left_mouth_corner", corners[1], "lips");
   } else if(!crease.empty()) {
-    add("right_mouth_corner", extreme(crease, [](const Eigen::Vector3d& c) { return c.x(); }), "lips");
-    add("left_mouth_corner", extreme(crease, [](const Eigen::Vector3d& c) { return -c.x(); }), "lips");
+    // each corner where H crosses the crease's threshold beyond the crease's lateral end, as a closed
+    // eye's outer corner: the end vertex stops up to an edge short with the sampling
+    for(const double sign : {1.0, -1.0}) {
+      auto lateral = [&](const Eigen::Vector3d& c) { return sign * c.x(); };
+      const std::size_t end = extreme(crease, lateral);
+      for(auto v : vertices(tm))
+        if(get(index, v) == end) {
+          const Eigen::Vector3d corner = internal::farthest_threshold_crossing(tm, v, canonical, signed_mean_curvature, -window.mean_abs_h, lateral);
+          set.landmarks.push_back({sign > 0 ? "right_mouth_corner" : "left_mouth_corner", frame.from_canonical(corner), std::int64_t(end), "lips"});
+          break;
+        }
+    }
   } else if(const auto ends = internal::lip_line_corners(tm, canonical, profile, options.lip_line_end_depth, frame.scale);
             ends[0] != Face_profile::no_vertex) {
     add("right_mouth_corner", ends[0], "lips");

@@ -98,6 +98,27 @@ inline std::vector<std::vector<std::size_t>> single_linkage_clusters(const std::
   return clusters;
 }
 
+/// where `values` (per vertex index), linear along the edges, crosses `threshold` on an edge from `v`
+/// (at or below it) to a neighbour above it: the crossing with the highest `score` (canonical
+/// position -> double), or `v`'s own position when none scores higher; so that a crease's end does
+/// not stop up to an edge short with the sampling
+template <class TriangleMesh, class Score>
+Eigen::Vector3d farthest_threshold_crossing(const TriangleMesh& tm, typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
+                                            const std::vector<Eigen::Vector3d>& canonical, const std::vector<double>& values,
+                                            double threshold, const Score& score)
+{
+  const auto index = get(CGAL::vertex_index, tm);
+  const std::size_t i = get(index, v);
+  Eigen::Vector3d best = canonical[i];
+  for(auto u : CGAL::vertices_around_target(halfedge(v, tm), tm)) {
+    const std::size_t j = get(index, u);
+    if(!(values[j] > threshold)) continue;
+    const Eigen::Vector3d p = canonical[i] + (threshold - values[i]) / (values[j] - values[i]) * (canonical[j] - canonical[i]);
+    if(score(p) > score(best)) best = p;
+  }
+  return best;
+}
+
 } // namespace internal
 
 /// \ingroup HF_head
@@ -248,16 +269,8 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
     // between resolutions). Medially the crease runs on down the nose's side wall, and the same step
     // took sfm_reference's inner corners 0.0 -> 4.0 % off the ground truth: the inner one stays a vertex.
     fissure.inner_point = canonical[fissure.inner];
-    fissure.outer_point = canonical[fissure.outer];
     const auto outer = window_vertex[std::size_t(std::find(window.begin(), window.end(), fissure.outer) - window.begin())];
-    const double k_end = min_curvature_of_vertex[fissure.outer];
-    for(auto u : vertices_around_target(halfedge(outer, tm), tm)) {
-      const std::size_t j = get(index, u);
-      const double k = min_curvature_of_vertex[j];
-      if(!(k > fissure_threshold)) continue;
-      const Eigen::Vector3d p = canonical[fissure.outer] + (fissure_threshold - k_end) / (k - k_end) * (canonical[j] - canonical[fissure.outer]);
-      if(lateral(p) > lateral(fissure.outer_point)) fissure.outer_point = p;
-    }
+    fissure.outer_point = internal::farthest_threshold_crossing(tm, outer, canonical, min_curvature_of_vertex, fissure_threshold, lateral);
   }
   if(!fissure.found()) fissure.problem = rejected;
   return fissure;
