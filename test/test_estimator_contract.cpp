@@ -53,11 +53,11 @@ TEST_P(EstimatorContract, SphereIsPositiveWithOrderedPrincipalCurvatures)
       EXPECT_GT(e.mean, 0);
       mean.push_back(e.mean);
     }
-    if(has(HF::provides_principal)) EXPECT_GE(e.k1, e.k2);
-    if(has(HF::provides_gauss)) EXPECT_GT(e.gauss, 0);
+    if(has(HF::provides_principal)) { EXPECT_GE(e.k1, e.k2); }
+    if(has(HF::provides_gauss)) { EXPECT_GT(e.gauss, 0); }
   }
   // every estimator is within 10 % of H = 1/R at level 3 (edge ~0.3 R); accuracy is tested per method
-  if(!mean.empty()) EXPECT_NEAR(hf_test::percentile(mean, 50), 0.5, 0.05);
+  if(!mean.empty()) { EXPECT_NEAR(hf_test::percentile(mean, 50), 0.5, 0.05); }
 }
 
 TEST_P(EstimatorContract, PlaneGivesZero)
@@ -71,8 +71,8 @@ TEST_P(EstimatorContract, PlaneGivesZero)
   std::size_t checked = 0;
   for(auto v : vertices(mesh)) {
     if(!keep[v.idx()] || !map[v].is_valid()) continue;
-    if(has(HF::provides_mean)) EXPECT_NEAR(map[v].mean, 0, 1e-8);
-    if(has(HF::provides_gauss)) EXPECT_NEAR(map[v].gauss, 0, 1e-8);
+    if(has(HF::provides_mean)) { EXPECT_NEAR(map[v].mean, 0, 1e-8); }
+    if(has(HF::provides_gauss)) { EXPECT_NEAR(map[v].gauss, 0, 1e-8); }
     ++checked;
   }
   EXPECT_GT(checked, 100u);
@@ -147,16 +147,17 @@ TEST_P(EstimatorContract, NanOnlyWithNonOkStatusAndReportAddsUp)
     ++counted[static_cast<std::size_t>(e.status)];
     EXPECT_NE(e.status, HF::Estimate_status::not_computed);
     if(e.is_valid()) {
-      if(has(HF::provides_mean)) EXPECT_TRUE(std::isfinite(e.mean));
-      if(has(HF::provides_gauss)) EXPECT_TRUE(std::isfinite(e.gauss));
-      if(has(HF::provides_principal)) EXPECT_TRUE(std::isfinite(e.k1) && std::isfinite(e.k2));
-      if(has(HF::provides_laplacian)) EXPECT_TRUE(std::isfinite(e.laplacian));
+      if(has(HF::provides_mean)) { EXPECT_TRUE(std::isfinite(e.mean)); }
+      if(has(HF::provides_gauss)) { EXPECT_TRUE(std::isfinite(e.gauss)); }
+      if(has(HF::provides_principal)) { EXPECT_TRUE(std::isfinite(e.k1) && std::isfinite(e.k2)); }
+      if(has(HF::provides_laplacian)) { EXPECT_TRUE(std::isfinite(e.laplacian)); }
     } else {
       EXPECT_TRUE(std::isnan(e.mean) && std::isnan(e.gauss) && std::isnan(e.k1)) << HF::status_name(e.status);
     }
     // a border vertex is either flagged `boundary` or given a finite one-sided value
-    if(CGAL::is_border(v, mesh))
+    if(CGAL::is_border(v, mesh)) {
       EXPECT_TRUE(e.status == HF::Estimate_status::boundary || e.is_valid()) << HF::status_name(e.status);
+    }
   }
   EXPECT_EQ(counted, report.per_status);
   EXPECT_EQ(map[Mesh::Vertex_index(static_cast<Mesh::size_type>(num_vertices(mesh) - 1))].status,

@@ -127,9 +127,10 @@ Eigen::Vector3d farthest_threshold_crossing(const TriangleMesh& tm, typename boo
 /// k2 <= -f x mean |H| (Meyer et al. 2003 at each window vertex) are chained into creases by
 /// gaps of at most `link_distance` L; a crease is plausible when its lateral span is within
 /// [min_length, max_length] L and its end-to-end line is no steeper than `max_slope`. The factor
-/// f falls from `strongest_crease_factor` to `crease_factor`; the first f whose widest plausible crease
-/// spans at least `min_share_of_widest` of the widest at any f wins, unless a weaker f's widest plausible crease lies higher, its ends' mean height more than
-/// `band_half_width` L above the taken one's: then that one is taken (the fold below the lower lid
+/// f falls from `strongest_crease_factor` to `crease_factor`; the first f whose widest plausible
+/// crease spans at least `min_share_of_widest` of the widest at any f wins, unless a weaker f's
+/// widest plausible crease lies higher, its ends' mean height more than `band_half_width` L above
+/// the taken one's: then that one is taken (the fold below the lower lid
 /// is concave too; on mannequin-devil's 2.25x coarser isotropic copy it is the more concave one,
 /// and the right outer corner was 15.3 % IOD off the ground truth, 6.0 with this rule).
 /// The corners are the crease vertices closest to (inner) and farthest from (outer) the midline
