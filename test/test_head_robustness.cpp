@@ -108,6 +108,12 @@ double mean_spread(const std::map<std::string, double>& spread)
   return spread.empty() ? std::numeric_limits<double>::infinity() : sum / double(spread.size());
 }
 
+// how many spreads lie within the bar, 5 % IOD
+std::size_t within_bar(const std::map<std::string, double>& spread)
+{
+  return std::size_t(std::count_if(spread.begin(), spread.end(), [](const auto& entry) { return entry.second < 0.05; }));
+}
+
 // the largest distance, in IODs, between the positions of each landmark found at every resolution;
 // a landmark missing at some resolution is absent from the map and listed in `not_everywhere`
 std::map<std::string, double> print_resolution_table(const std::string& head, const std::vector<Resolution>& runs, double iod,
@@ -142,9 +148,8 @@ std::map<std::string, double> print_resolution_table(const std::string& head, co
     if(everywhere) spread[name] = worst, std::printf(" %7.2f\n", 100 * worst);
     else not_everywhere.push_back(name), std::printf("       -\n");
   }
-  std::size_t below_bar = 0;
-  for(const auto& entry : spread) below_bar += entry.second < 0.05;
-  std::printf("   mean over the %zu landmarks found everywhere %.2f %%, %zu within 5 %%\n", spread.size(), 100 * mean_spread(spread), below_bar);
+  std::printf("   mean over the %zu landmarks found everywhere %.2f %%, %zu within 5 %%\n", spread.size(), 100 * mean_spread(spread),
+              within_bar(spread));
   for(const auto& r : runs) std::printf("   %s: %zu vertices, k %u (%s), %zu landmarks\n", r.name.c_str(), r.vertices, r.k, r.k_rule.c_str(),
                                      r.landmarks.landmarks.size());
   return spread;
@@ -292,6 +297,7 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   // 3.5 apart), left 2.4 (8.3 with its top 10.8); 0.6 / 3.7 as the area's point nearest the midpoint,
   // 3.9 / 5.4 as its vertex nearest it
   EXPECT_LT(mean_spread(spread), 0.06);
+  EXPECT_GE(within_bar(spread), 33u);
   for(const char* name : {"right_ear_middle", "left_ear_middle"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   for(const char* name : {"nose_middle", "nose_bridge"}) EXPECT_LT(spread_of(spread, name), 0.065) << name;
   for(const char* side : {"right", "left"})
@@ -399,6 +405,7 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   // rim, the nostrils' depth bound and the ridge's surface points; 4.9 before the lid and lip line
   // points on the rim's edges, the ear middle on the surface and the lip profiles on the plane's cut)
   EXPECT_LT(mean_spread(spread), 0.04);
+  EXPECT_GE(within_bar(spread), 45u);
   // against the ground truth every resolution meets the median bar (measured 0.87, 0.89, 2.95 %;
   // the annotations are vertices, the lid and lip points surface points now)
   if(hf_test::ground_truth_present("WaltHead")) {
@@ -451,6 +458,7 @@ TEST(HeadRobustness, MannequinLandmarksAgreeWithACopyInsideTheSeedRange)
   EXPECT_LT(spread_of(spread, "chin"), 0.05);
   for(const char* name : {"right_mouth_corner", "left_mouth_corner"}) EXPECT_LT(spread_of(spread, name), 0.085) << name;
   EXPECT_LT(mean_spread(spread), 0.052);
+  EXPECT_GE(within_bar(spread), 40u);
 }
 
 // WaltHead's Loop copy subdivided again (130k vertices) next to the input and its first Loop copy.
@@ -477,9 +485,7 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeWithItsTwiceSubdividedCopy)
     EXPECT_LT(spread_of(spread, name), 0.055) << name;
   EXPECT_LT(spread_of(spread, "right_ear_top"), 0.11);
   EXPECT_LT(spread_of(spread, "left_ear_top"), 0.05);
-  std::size_t within_bar = 0;
-  for(const auto& entry : spread) within_bar += entry.second < 0.05;
-  EXPECT_GE(within_bar, 49u);
+  EXPECT_GE(within_bar(spread), 49u);
   EXPECT_LT(mean_spread(spread), 0.02);
 }
 
