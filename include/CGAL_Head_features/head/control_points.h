@@ -481,16 +481,17 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
   } else if(!crease.empty()) {
     // each corner where H crosses the crease's threshold beyond the crease's lateral end, as a closed
     // eye's outer corner: the end vertex stops up to an edge short with the sampling
-    for(const double sign : {1.0, -1.0}) {
-      auto lateral = [&](const Eigen::Vector3d& c) { return sign * c.x(); };
-      const std::size_t end = extreme(crease, lateral);
-      for(auto v : vertices(tm))
-        if(get(index, v) == end) {
-          const Eigen::Vector3d corner = internal::farthest_threshold_crossing(tm, v, canonical, signed_mean_curvature, -window.mean_abs_h, lateral);
-          set.landmarks.push_back({sign > 0 ? "right_mouth_corner" : "left_mouth_corner", frame.from_canonical(corner), std::int64_t(end), "lips"});
-          break;
-        }
+    auto rightward = [](const Eigen::Vector3d& c) { return c.x(); };
+    auto leftward = [](const Eigen::Vector3d& c) { return -c.x(); };
+    const std::size_t right_end = extreme(crease, rightward), left_end = extreme(crease, leftward);
+    Eigen::Vector3d right_corner = canonical[right_end], left_corner = canonical[left_end];
+    for(auto v : vertices(tm)) {
+      const std::size_t i = get(index, v);
+      if(i == right_end) right_corner = internal::farthest_threshold_crossing(tm, v, canonical, signed_mean_curvature, -window.mean_abs_h, rightward);
+      if(i == left_end) left_corner = internal::farthest_threshold_crossing(tm, v, canonical, signed_mean_curvature, -window.mean_abs_h, leftward);
     }
+    set.landmarks.push_back({"right_mouth_corner", frame.from_canonical(right_corner), std::int64_t(right_end), "lips"});
+    set.landmarks.push_back({"left_mouth_corner", frame.from_canonical(left_corner), std::int64_t(left_end), "lips"});
   } else if(const auto ends = internal::lip_line_corners(tm, canonical, profile, options.lip_line_end_depth, frame.scale);
             ends[0] != Face_profile::no_vertex) {
     add("right_mouth_corner", ends[0], "lips");
