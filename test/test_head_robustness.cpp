@@ -489,6 +489,35 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeWithItsTwiceSubdividedCopy)
   EXPECT_LT(mean_spread(spread), 0.02);
 }
 
+// mannequin-devil's Loop copy subdivided again (207k vertices, the size the speed bar names)
+// next to the input and its first Loop copy: the mannequin was tested only at 13k vertices and
+// below besides its 52k Loop copy. Measured: all 53 2.04 % apart on average, 50 within 5 %; the
+// misses are the left nostril 6.6 % (the nose area's feature vertices, whose extreme moves with their
+// threshold) and the right eye's inner sixth lid points 6.6 / 5.6 (the inner corner 3.0); against
+// the ground truth the Loop-twice copy's median is 4.81 % (4.97 / 4.60 on the other two).
+TEST(HeadRobustness, MannequinLandmarksAgreeWithItsTwiceSubdividedCopy)
+{
+  if(!fs::exists(mannequin_path)) GTEST_SKIP() << mannequin_path << " is missing (run ./setup.sh samples)";
+  if(!hf_test::ground_truth_present("mannequin-devil"))
+    GTEST_SKIP() << "mannequin-devil.landmarks.json is missing (/work/shared/data): no IOD to measure in";
+  const double iod = ground_truth_iod("mannequin-devil");
+  ASSERT_GT(iod, 0);
+  const Mesh input = read_mesh(mannequin_path);
+  const Mesh loop = loop_subdivided(input, 1);
+  const std::vector<Resolution> runs{run_at("input", input), run_at("loop", loop), run_at("loop2", loop_subdivided(loop, 1))};
+  std::vector<std::string> not_everywhere;
+  const auto spread = print_resolution_table("mannequin-devil", runs, iod, not_everywhere);
+  EXPECT_TRUE(not_everywhere.empty());
+  EXPECT_EQ(runs[2].k_rule, "radius");
+  for(const char* name : {"nose_tip", "nose_root", "chin", "right_eye_outer", "left_eye_outer", "right_eye_inner", "left_eye_inner",
+                          "right_mouth_corner", "left_mouth_corner", "right_ear_top", "left_ear_top", "right_ear_bottom", "left_ear_bottom"})
+    EXPECT_LT(spread_of(spread, name), 0.05) << name;
+  EXPECT_LT(spread_of(spread, "left_nostril"), 0.09);
+  EXPECT_GE(within_bar(spread), 48u);
+  EXPECT_LT(mean_spread(spread), 0.029);
+  for(double median : medians_against_truth("mannequin-devil", runs)) EXPECT_LE(median, 0.05);
+}
+
 // The same surface with the input's mean edge length but an isotropic triangulation: the face keeps
 // about its resolution, so the bars against the ground truth apply. On mannequin-devil's
 // copy (22.7k vertices: the back of the head gets finer, the dense face a little coarser) the lip
