@@ -181,6 +181,13 @@ std::vector<Resolution> three_resolutions(const Mesh& mesh)
   return {run_at("input", mesh), run_at("loop", loop_subdivided(mesh, 1)), run_at("remeshed", isotropically_remeshed(mesh, 2.25))};
 }
 
+// the input, its Loop copy and that copy subdivided again
+std::vector<Resolution> twice_subdivided_resolutions(const Mesh& mesh)
+{
+  const Mesh loop = loop_subdivided(mesh, 1);
+  return {run_at("input", mesh), run_at("loop", loop), run_at("loop2", loop_subdivided(loop, 1))};
+}
+
 // a rotation, a scaling by 1000 and a translation
 Eigen::Vector3d rigid_motion_with_scale(const Eigen::Vector3d& p)
 {
@@ -472,9 +479,7 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeWithItsTwiceSubdividedCopy)
   if(!fs::exists(walt_path)) GTEST_SKIP() << walt_path << " is missing (/work/shared/data)";
   const double iod = ground_truth_iod("WaltHead");
   ASSERT_GT(iod, 0);
-  const Mesh input = read_mesh(walt_path);
-  const Mesh loop = loop_subdivided(input, 1);
-  const std::vector<Resolution> runs{run_at("input", input), run_at("loop", loop), run_at("loop2", loop_subdivided(loop, 1))};
+  const std::vector<Resolution> runs = twice_subdivided_resolutions(read_mesh(walt_path));
   std::vector<std::string> not_everywhere;
   const auto spread = print_resolution_table("WaltHead", runs, iod, not_everywhere);
   EXPECT_TRUE(not_everywhere.empty());
@@ -502,9 +507,7 @@ TEST(HeadRobustness, MannequinLandmarksAgreeWithItsTwiceSubdividedCopy)
     GTEST_SKIP() << "mannequin-devil.landmarks.json is missing (/work/shared/data): no IOD to measure in";
   const double iod = ground_truth_iod("mannequin-devil");
   ASSERT_GT(iod, 0);
-  const Mesh input = read_mesh(mannequin_path);
-  const Mesh loop = loop_subdivided(input, 1);
-  const std::vector<Resolution> runs{run_at("input", input), run_at("loop", loop), run_at("loop2", loop_subdivided(loop, 1))};
+  const std::vector<Resolution> runs = twice_subdivided_resolutions(read_mesh(mannequin_path));
   std::vector<std::string> not_everywhere;
   const auto spread = print_resolution_table("mannequin-devil", runs, iod, not_everywhere);
   EXPECT_TRUE(not_everywhere.empty());
