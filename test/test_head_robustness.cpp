@@ -245,8 +245,8 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   // at that vertex, where the coarse copy's crease stops up to an edge short)
   for(const char* name : {"right_eye_outer", "left_eye_outer"}) EXPECT_LT(spread_of(spread, name), 0.10) << name;
   for(const char* name : {"right_ear_bottom", "left_ear_bottom"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
-  // the ear tops at the apex of the helix's flat arc: 3.2 / 3.2 % (15.6 / 12.5 as the highest vertex; the
-  // left one 10.8 when an area bottom off the part standing out of the skull replaced the area's top on
+  // the ear tops on the helix rim's crest through the apex of its flat arc: 3.2 / 4.5 % (3.2 / 3.2 at
+  // the vertex nearest the apex, 15.6 / 12.5 as the highest vertex; the left one 10.8 when an area bottom off the part standing out of the skull replaced the area's top on
   // the helix too, by the part's top on the head side above it)
   for(const char* name : {"right_ear_top", "left_ear_top"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   // the closed mouth's lip line is the stomion of each profile, the groove's deepest point within a
@@ -365,9 +365,10 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   // nose-area feature vertex farthest lateral plus down, which on the 2.25x copy, whose nostrils are
   // three-vertex holes, lay on the alar crease; 16.7 / 8.3 before the depth bound)
   for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
-  // the ear tops at the apex of the helix's arc: 11.6 / 10.4 % (12.5 / 9.8 as the highest vertex; the
-  // left one 8.5 when the area's top, on the part standing out of the skull, was replaced by the part's
-  // along with an area bottom off it)
+  // the ear tops on the helix rim's crest through the apex of its arc: 11.9 / 9.0 % (11.6 / 10.4 at the
+  // vertex nearest the apex, 12.5 / 9.8 as the highest vertex; the left one 8.5 when the area's top, on
+  // the part standing out of the skull, was replaced by the part's along with an area bottom off it).
+  // The 2.25x copy's helix top lies 0.7 units lower and stays within 0.4 units of level over 4 units.
   for(const char* name : {"right_ear_top", "left_ear_top"}) EXPECT_LT(spread_of(spread, name), 0.165) << name;
   // the ear area merged with the hair: only its part in the auricle's box counts (left upper back
   // 3.7 %, 23 % before the box); where the top or bottom came from the ear's shape, the part standing
@@ -449,7 +450,8 @@ TEST(HeadRobustness, MannequinLandmarksAgreeWithACopyInsideTheSeedRange)
   EXPECT_TRUE(runs[2].seed_table_merged);
   EXPECT_EQ(runs[2].k_rule, "radius");
   EXPECT_FALSE(runs[0].seed_table_merged);
-  // measured: outer corners 2.9 / 1.6 %, inner 4.9 / 2.8, ear tops 3.4 / 3.3, bottoms 2.6 / 3.7
+  // measured: outer corners 2.9 / 1.6 %, inner 4.9 / 2.8, ear tops 2.5 / 2.1 (3.4 / 3.3 at the vertex
+  // nearest the apex of the helix's arc), bottoms 2.6 / 3.7
   for(const char* name : {"right_eye_outer", "left_eye_outer"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   for(const char* name : {"right_eye_inner", "left_eye_inner"}) EXPECT_LT(spread_of(spread, name), 0.07) << name;
   for(const char* name : {"right_ear_top", "left_ear_top", "right_ear_bottom", "left_ear_bottom"})
@@ -484,14 +486,15 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeWithItsTwiceSubdividedCopy)
   const auto spread = print_resolution_table("WaltHead", runs, iod, not_everywhere);
   EXPECT_TRUE(not_everywhere.empty());
   EXPECT_EQ(runs[2].k_rule, "radius");
-  // measured: ear bottoms 2.9 / 4.0 %, middles 0.4 / 1.7; the right ear top 7.6 (the helix's flat arc),
-  // the left 3.4; all 53 1.37 % on average, 51 within 5 %
+  // measured: ear bottoms 2.9 / 4.0 %, middles 0.4 / 1.7; the ear tops 3.4 / 1.8 on the helix rim's
+  // crest (7.6 / 3.4 at the vertex nearest the apex of the helix's flat arc: the input's lay on the
+  // rim's inner flank); all 53 1.26 % on average, 52 within 5 % (upper_lip_top_mid 5.02, which moves
+  // down 0.5 units with each Loop step as the subdivision rounds the vermilion border)
   for(const char* name : {"right_ear_bottom", "left_ear_bottom", "right_ear_middle", "left_ear_middle"})
     EXPECT_LT(spread_of(spread, name), 0.055) << name;
-  EXPECT_LT(spread_of(spread, "right_ear_top"), 0.11);
-  EXPECT_LT(spread_of(spread, "left_ear_top"), 0.05);
-  EXPECT_GE(within_bar(spread), 49u);
-  EXPECT_LT(mean_spread(spread), 0.02);
+  for(const char* name : {"right_ear_top", "left_ear_top"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
+  EXPECT_GE(within_bar(spread), 51u);
+  EXPECT_LT(mean_spread(spread), 0.017);
 }
 
 // mannequin-devil's Loop copy subdivided again (207k vertices, the size the speed bar names)

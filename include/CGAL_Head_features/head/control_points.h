@@ -22,6 +22,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <optional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -60,6 +61,12 @@ struct Control_point_options {
   Ear_point_options ear_shape;
   /// the ear area's top or bottom is kept when it lies within this many nose lengths of the standing-out part.
   double ear_shape_agreement = 0.05;
+  /// the ear top is the highest point of the section y = apex through the plateau's triangles whose
+  /// corners lie within this many nose lengths across (x) of the vertex nearest the apex (0: that vertex).
+  /// WaltHead's vertex lay on the helix rim's inner flank 0.1 L from the crest on one sampling; 0.3 L
+  /// medially the section climbs onto mannequin-devil's head at the auricle's attachment. 0.12-0.2 L
+  /// gave the same landmarks on thirteen meshes, 0.08 missed WaltHead's crest, 0.3 took the attachment.
+  double ear_top_crest_reach = 0.15;
 };
 
 /// \ingroup HF_head
@@ -352,7 +359,9 @@ inline std::vector<Face_opening> classify_face_openings(const std::vector<std::v
 /// `Ear_point_options::max_lobe_behind_top` L behind the top),
 /// each replaced by the highest or lowest vertex of the part of the head side standing out of the
 /// skull (`find_ear_points()`) when it lies farther than `ear_shape_agreement` L from that part
-/// (both when the area is missing). Eye and
+/// (both when the area is missing); the ear top's position is then the highest point where the
+/// plane through the apex, across y, cuts the plateau's surface within `ear_top_crest_reach` L
+/// across of that vertex, the helix rim's crest (its `vertex` stays the vertex nearest the apex). Eye and
 /// mouth openings (`classify_face_openings()`) take precedence: their lateral ends are the
 /// corners; a mouth opening's end moves on along the concave lip crease (as below) by up to
 /// `mouth_corner_reach` L, within 0.1 L of its height and at most half as high or low as it lies
@@ -509,11 +518,28 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
   }
 
   const double mean_edge = options.use_ear_shape ? internal::mean_canonical_edge(tm, canonical) : 0;
+  // the helix top: on a flat arc the vertex nearest the fitted apex may lie on the rim's inner or
+  // outer flank, a rim's width apart between samplings; the highest point of the section through the
+  // apex, across the plateau's surface near that vertex, lies on the rim's crest
+  const std::vector<std::array<std::size_t, 3>> triangles = internal::triangle_indices(tm);
+  auto add_ear_top = [&](const std::string& name, std::size_t vertex, const std::vector<std::size_t>& candidates, const std::string& area) {
+    const internal::Extreme_apex fit = internal::fit_extreme_apex(canonical, candidates, 1, options.ear_shape.extreme_plateau * profile.nose_length);
+    std::optional<Eigen::Vector3d> crest;
+    if(fit.apex && options.ear_top_crest_reach > 0) {
+      std::vector<char> near_vertex(canonical.size(), 0);
+      for(std::size_t i : fit.plateau)
+        near_vertex[i] = std::abs(canonical[i].x() - canonical[vertex].x()) <= options.ear_top_crest_reach * profile.nose_length;
+      crest = internal::extreme_point_of_section(canonical, triangles, near_vertex, fit.apex->x(), 1);
+    }
+    if(crest) set.landmarks.push_back({name, frame.from_canonical(*crest), std::int64_t(vertex), area});
+    else add(name, vertex, area);
+  };
   for(const int ear : {int(right_ear), int(left_ear)}) {
     const std::string side = ear == right_ear ? "right" : "left";
     const std::vector<std::size_t> members = area_members(ear);
     // the area rule: the highest and lowest feature vertex at ear height (or why there is none)
     std::size_t top = Face_profile::no_vertex, bottom = Face_profile::no_vertex;
+    std::vector<std::size_t> top_candidates;  // the set whose fitted apex gave `top`
     std::string problem;
     if(members.size() < options.min_area_vertices) {
       problem = "no " + side + " ear area: no important-area component is centred beyond half a head size to the " + side +
@@ -536,6 +562,7 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
       if(problem.empty() && features.empty()) problem = "the " + side + " ear area has no feature vertex";
       if(problem.empty()) {
         top = internal::apex_of_extreme(canonical, features, 1, options.ear_shape.extreme_plateau * profile.nose_length);
+        top_candidates = features;
         // the lobe is level with or in front of the helix top, as in the shape rule: lower feature
         // vertices farther back lie on the neck or the hair behind the ear
         const double lobe_behind = canonical[top].y() - options.ear_shape.max_lobe_behind_top * profile.nose_length;
@@ -556,9 +583,9 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
         // each end is checked on its own: on mannequin-devil's coarse copies the area's bottom strays onto
         // the jaw while its top is on the helix, and the part's top lies on the head side above it
         if(top == Face_profile::no_vertex) {
-          top = shape.top, bottom = shape.bottom;
+          top = shape.top, bottom = shape.bottom, top_candidates = shape.part;
         } else {
-          if(off_part(top)) top = shape.top;
+          if(off_part(top)) top = shape.top, top_candidates = shape.part;
           if(off_part(bottom)) bottom = shape.bottom;
         }
       } else if(top == Face_profile::no_vertex) {
@@ -569,7 +596,7 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
       for(const char* what : {"_ear_top", "_ear_bottom"}) set.missing.push_back({side + what, problem});
       continue;
     }
-    add(side + "_ear_top", top, head_area_name(ear));
+    add_ear_top(side + "_ear_top", top, top_candidates, head_area_name(ear));
     add(side + "_ear_bottom", bottom, head_area_name(ear));
   }
   return set;

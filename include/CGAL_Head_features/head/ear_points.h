@@ -18,8 +18,10 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -69,41 +71,74 @@ struct Ear_points {
 
 namespace internal {
 
-/// the apex of the flat extreme of `candidates` in canonical height z, seen along x: the candidate
-/// nearest, in (y, z), to the apex of the parabola z(y) fitted by least squares to the candidates
-/// within `tolerance` of the highest (`sign` = 1) or lowest (-1) one, the apex kept within their
-/// front-to-back extent. The highest vertex itself when fewer than three are that high or the fit
-/// is not curved the right way.
-inline std::size_t apex_of_extreme(const std::vector<Eigen::Vector3d>& canonical, const std::vector<std::size_t>& candidates, double sign,
-                                   double tolerance)
+/// the fitted apex of the flat extreme of `candidates` in canonical height z, seen along x: the apex
+/// (y, z) of the parabola z(y) fitted by least squares to the candidates within `tolerance` of the
+/// highest (`sign` = 1) or lowest (-1) one, kept within their front-to-back extent; `apex` is empty
+/// when fewer than three are that high or the fit is not curved the right way.
+struct Extreme_apex {
+  std::size_t extreme = Face_profile::no_vertex;  ///< the highest (lowest) candidate
+  std::optional<Eigen::Vector2d> apex;            ///< (y, z)
+  std::vector<std::size_t> plateau;               ///< the candidates within `tolerance` of the extreme
+};
+
+inline Extreme_apex fit_extreme_apex(const std::vector<Eigen::Vector3d>& canonical, const std::vector<std::size_t>& candidates, double sign,
+                                     double tolerance)
 {
-  std::size_t extreme = Face_profile::no_vertex;
+  Extreme_apex result;
   for(std::size_t i : candidates)
-    if(extreme == Face_profile::no_vertex || sign * canonical[i].z() > sign * canonical[extreme].z()) extreme = i;
-  if(extreme == Face_profile::no_vertex || !(tolerance > 0)) return extreme;
-  const Eigen::Vector3d& e = canonical[extreme];
-  std::vector<std::size_t> plateau;
+    if(result.extreme == Face_profile::no_vertex || sign * canonical[i].z() > sign * canonical[result.extreme].z()) result.extreme = i;
+  if(result.extreme == Face_profile::no_vertex || !(tolerance > 0)) return result;
+  const Eigen::Vector3d& e = canonical[result.extreme];
   for(std::size_t i : candidates)
-    if(sign * (e.z() - canonical[i].z()) <= tolerance) plateau.push_back(i);
-  if(plateau.size() < 3) return extreme;
+    if(sign * (e.z() - canonical[i].z()) <= tolerance) result.plateau.push_back(i);
+  if(result.plateau.size() < 3) return result;
   // z - e.z = a + b u + c u^2 with u = (y - e.y) / tolerance, so the normal equations stay conditioned
   Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
   double u_min = 0, u_max = 0;
-  for(std::size_t i : plateau) {
+  for(std::size_t i : result.plateau) {
     const double u = (canonical[i].y() - e.y()) / tolerance;
     const Eigen::Vector3d t(1, u, u * u);
     normal += t * t.transpose(), rhs += t * ((canonical[i].z() - e.z()) / tolerance);
     u_min = std::min(u_min, u), u_max = std::max(u_max, u);
   }
   const Eigen::Vector3d abc = normal.ldlt().solve(rhs);
-  if(!abc.allFinite() || !(sign * abc.z() < 0)) return extreme;
+  if(!abc.allFinite() || !(sign * abc.z() < 0)) return result;
   const double u = std::clamp(-abc.y() / (2 * abc.z()), u_min, u_max);
-  const Eigen::Vector2d apex(e.y() + u * tolerance, e.z() + tolerance * (abc.x() + abc.y() * u + abc.z() * u * u));
-  std::size_t best = extreme;
+  result.apex = Eigen::Vector2d(e.y() + u * tolerance, e.z() + tolerance * (abc.x() + abc.y() * u + abc.z() * u * u));
+  return result;
+}
+
+/// the candidate nearest, in (y, z), to the fitted apex of `fit_extreme_apex()`; the extreme
+/// candidate itself when there is no apex.
+inline std::size_t apex_of_extreme(const std::vector<Eigen::Vector3d>& canonical, const std::vector<std::size_t>& candidates, double sign,
+                                   double tolerance)
+{
+  const Extreme_apex fit = fit_extreme_apex(canonical, candidates, sign, tolerance);
+  if(!fit.apex) return fit.extreme;
+  std::size_t best = fit.extreme;
   double best_distance = std::numeric_limits<double>::infinity();
-  for(std::size_t i : plateau)
-    if(const double d = (Eigen::Vector2d(canonical[i].y(), canonical[i].z()) - apex).squaredNorm(); d < best_distance) best_distance = d, best = i;
+  for(std::size_t i : fit.plateau)
+    if(const double d = (Eigen::Vector2d(canonical[i].y(), canonical[i].z()) - *fit.apex).squaredNorm(); d < best_distance) best_distance = d, best = i;
+  return best;
+}
+
+/// the highest (`sign` = 1) or lowest point where the plane y = `y` cuts the triangles whose three
+/// corners are all in `members` (a mask over vertex indices); empty when it cuts none.
+inline std::optional<Eigen::Vector3d> extreme_point_of_section(const std::vector<Eigen::Vector3d>& canonical,
+                                                               const std::vector<std::array<std::size_t, 3>>& triangles,
+                                                               const std::vector<char>& members, double y, double sign)
+{
+  std::optional<Eigen::Vector3d> best;
+  for(const auto& t : triangles) {
+    if(!members[t[0]] || !members[t[1]] || !members[t[2]]) continue;
+    for(int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d &a = canonical[t[std::size_t(k)]], &b = canonical[t[std::size_t((k + 1) % 3)]];
+      if((a.y() - y) * (b.y() - y) > 0 || a.y() == b.y()) continue;
+      const Eigen::Vector3d p = a + (y - a.y()) / (b.y() - a.y()) * (b - a);
+      if(!best || sign * p.z() > sign * best->z()) best = p;
+    }
+  }
   return best;
 }
 
