@@ -105,8 +105,8 @@ TEST(EarPoints, TopIsTheApexOfAFlatArcNotItsHighestVertex)
 }
 
 // a ridge z = 1 - 4 x^2 - y^2 / 4 along y, crest on x = 0, triangulated on a grid whose columns miss
-// the crest: the section's highest point lies on the crest between the grid's vertices
-TEST(EarPoints, SectionThroughARidgeFindsItsCrestBetweenVertices)
+// the crest: the section's highest point lies between the grid's vertices, on the column nearest the crest
+TEST(EarPoints, SectionThroughARidgePeaksOnTheColumnNearestItsCrest)
 {
   std::vector<Eigen::Vector3d> canonical;
   std::vector<std::array<std::size_t, 3>> triangles;
