@@ -257,10 +257,11 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   // skipping the groove's bin (2.3-6.2 %; 17.8 on the left without the skip, where the overhang lies
   // level with the groove's bottom; 2.8-8.2 on a slab's vertices)
   for(const char* name : {"upper_lip_bottom_mid", "lower_lip_top_mid"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
-  // the nostrils stay out of the columella's reach: measured 5.3 / 4.6 % (the Loop copy's right one
-  // lay on the upper lip below the low nose base before, 16.5 %; 7.7 before the right eye's fissure
-  // rule, whose inner corner bounds the nose's half width)
-  for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(spread_of(spread, name), 0.075) << name;
+  // the nostrils stay out of the columella's reach: measured 4.1 / 2.3 % (5.3 / 4.6 when a feature
+  // vertex beyond 1.25 rather than 1.5 half widths out sent a copy to the alar-base fallback; the Loop
+  // copy's right one lay on the upper lip below the low nose base before, 16.5 %; 7.7 before the right
+  // eye's fissure rule, whose inner corner bounds the nose's half width)
+  for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(spread_of(spread, name), 0.06) << name;
   // the upper vermilion border is the profile point farthest in front of the chord from the lip's edge to
   // the nose base: measured 5.3 / 4.9 / 2.4 % (right / mid / left; 5.7 / 3.3 / 2.4 with the stomion, the
   // chord's lower end, at the parabola's bottom; 7.0 / 3.5 / 2.0 on a slab's vertices rather than the
@@ -289,7 +290,8 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
         const std::string name = std::string(side) + "_eye_" + lid + "_lid_" + p.suffix;
         EXPECT_LT(spread_of(spread, name), 0.13) << name;
       }
-  // all 53: measured 4.22 % on average, 35 within 5 % (4.34 and 33 with the stomion at the parabola's
+  // all 53: measured 4.18 % on average, 36 within 5 % (4.25 and 35 with the nostrils' tolerance at 1.25
+  // half widths; 4.34 and 33 with the stomion at the parabola's
   // bottom through the bins' fronts; 4.59 and 31 with the ear's top and bottom replaced together by the part's; 4.71 and 30 with the midline points anywhere
   // across the band; 5.12 and 26 with the second lid margin beside the first; 5.21 and 24 with the lower back points as feature
   // vertices; 5.29 and 23 with the subnasale as the height-binned
@@ -310,8 +312,8 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   for(const char* side : {"right", "left"})
     for(const char* line : {"upper_lip_bottom_", "lower_lip_top_"}) EXPECT_LT(spread_of(spread, line + std::string(side)), 0.065) << line << side;
   for(const char* name : {"lower_lip_bottom_right", "lower_lip_bottom_mid", "lower_lip_bottom_left"}) EXPECT_LT(spread_of(spread, name), 0.085) << name;
-  // against the ground truth every resolution meets the median bar: measured 4.97, 4.60 and
-  // 4.51 % (the isotropic copy 6.7 with the outer corners at the crease's last vertex, 6.9 before the
+  // against the ground truth every resolution meets the median bar: measured 4.97, 4.39 and
+  // 4.22 % (4.60 / 4.51 with the nostrils' tolerance at 1.25 half widths; the isotropic copy 6.7 with the outer corners at the crease's last vertex, 6.9 before the
   // fissure above the fold)
   const std::vector<double> medians = medians_against_truth("mannequin-devil", runs);
   for(double median : medians) EXPECT_LE(median, 0.05);
@@ -499,10 +501,10 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeWithItsTwiceSubdividedCopy)
 
 // mannequin-devil's Loop copy subdivided again (207k vertices, the size the speed bar names)
 // next to the input and its first Loop copy: the mannequin was tested only at 13k vertices and
-// below besides its 52k Loop copy. Measured: all 53 2.04 % apart on average, 50 within 5 %; the
-// misses are the left nostril 6.6 % (the nose area's feature vertices, whose extreme moves with their
-// threshold) and the right eye's inner sixth lid points 6.6 / 5.6 (the inner corner 3.0); against
-// the ground truth the Loop-twice copy's median is 4.81 % (4.97 / 4.60 on the other two).
+// below besides its 52k Loop copy. Measured: all 53 1.94 % apart on average, 51 within 5 %; the
+// misses are the right eye's inner sixth lid points 6.6 / 5.6 (the inner corner 3.0); the left
+// nostril is 1.3 % (6.6 when its feature vertex, 1.27 half widths out on the Loop-twice copy, went to
+// the alar-base fallback beyond 1.25). Against the ground truth the medians are 4.97 / 4.39 / 4.36 %.
 TEST(HeadRobustness, MannequinLandmarksAgreeWithItsTwiceSubdividedCopy)
 {
   if(!fs::exists(mannequin_path)) GTEST_SKIP() << mannequin_path << " is missing (run ./setup.sh samples)";
@@ -518,9 +520,9 @@ TEST(HeadRobustness, MannequinLandmarksAgreeWithItsTwiceSubdividedCopy)
   for(const char* name : {"nose_tip", "nose_root", "chin", "right_eye_outer", "left_eye_outer", "right_eye_inner", "left_eye_inner",
                           "right_mouth_corner", "left_mouth_corner", "right_ear_top", "left_ear_top", "right_ear_bottom", "left_ear_bottom"})
     EXPECT_LT(spread_of(spread, name), 0.05) << name;
-  EXPECT_LT(spread_of(spread, "left_nostril"), 0.09);
-  EXPECT_GE(within_bar(spread), 48u);
-  EXPECT_LT(mean_spread(spread), 0.029);
+  for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
+  EXPECT_GE(within_bar(spread), 49u);
+  EXPECT_LT(mean_spread(spread), 0.027);
   for(double median : medians_against_truth("mannequin-devil", runs)) EXPECT_LE(median, 0.05);
 }
 

@@ -68,9 +68,12 @@ struct Secondary_control_point_options {
   /// nostril point lies at most this many nose lengths L from the midline: the alar width is ~32-35 mm
   /// and the sellion-to-tip height ~35 mm (Farkas 1994), so the ala ends ~0.5 L to each side.
   double nostril_max_lateral = 0.5;
-  /// the canon holds within about a quarter (Farkas, Hreczko, Kolar and Munro 1985): a nose feature vertex
-  /// up to this multiple of the half width out is still taken for the nostril.
-  double nostril_lateral_tolerance = 1.25;
+  /// the canon holds within about a quarter (Farkas, Hreczko, Kolar and Munro 1985), and the feature vertex
+  /// farthest lateral plus down lies on the alar crease beyond the alar base: one up to this multiple of
+  /// the half width out is still taken for the nostril. On mannequin-devil's copies it lies 1.24-1.5 times
+  /// out, so that 1.25 sent some of them to the alar-base fallback below, a nostril 4.7-7.3 % IOD off the
+  /// ground truth instead of 2.5-3.1; 1.5-2 gave the same landmarks on thirteen meshes.
+  double nostril_lateral_tolerance = 1.5;
   /// a nostril point lies at least this share of the nose's half width (above) from the midline: the
   /// nostril's lateral end is beyond the columella and the nostril's inner half; the annotated
   /// points of the three sample heads lie at 0.50-0.89 of the inner corners' half distance.
