@@ -21,9 +21,9 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -414,7 +414,8 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
     set.landmarks.push_back({name, input[vertex], std::int64_t(vertex), area});
   };
   // the profile points on the midline plane (`internal::Midline_cut`), within three mean edges of their vertex
-  const internal::Midline_cut midline(canonical, internal::triangle_indices(tm));
+  const std::vector<std::array<std::size_t, 3>> triangles = internal::triangle_indices(tm);
+  const internal::Midline_cut midline(canonical, triangles);
   const double midline_reach = 3 * internal::mean_canonical_edge(tm, canonical);
   auto add_profile = [&](const std::string& name, std::size_t vertex, const std::string& why) {
     if(vertex == Face_profile::no_vertex) set.missing.push_back({name, why});
@@ -521,7 +522,6 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
   // the helix top: on a flat arc the vertex nearest the fitted apex may lie on the rim's inner or
   // outer flank, a rim's width apart between samplings; the highest point of the section through the
   // apex, across the plateau's surface near that vertex, lies on the rim's crest
-  const std::vector<std::array<std::size_t, 3>> triangles = internal::triangle_indices(tm);
   auto add_ear_top = [&](const std::string& name, std::size_t vertex, const std::vector<std::size_t>& candidates, const std::string& area) {
     const internal::Extreme_apex fit = internal::fit_extreme_apex(canonical, candidates, 1, options.ear_shape.extreme_plateau * profile.nose_length);
     std::optional<Eigen::Vector3d> crest;
