@@ -262,8 +262,8 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   // copy's right one lay on the upper lip below the low nose base before, 16.5 %; 7.7 before the right
   // eye's fissure rule, whose inner corner bounds the nose's half width)
   for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(spread_of(spread, name), 0.06) << name;
-  // the upper vermilion border is the profile point farthest in front of the chord from the lip's edge to
-  // the nose base: measured 5.3 / 4.9 / 2.4 % (right / mid / left; 5.7 / 3.3 / 2.4 with the stomion, the
+  // the upper vermilion border is the profile point farthest in front of the chord from the profile's
+  // first bin above the lip line (the groove's, on this closed mouth) to the nose base: measured 5.3 / 4.9 / 2.4 % (right / mid / left; 5.7 / 3.3 / 2.4 with the stomion, the
   // chord's lower end, at the parabola's bottom; 7.0 / 3.5 / 2.0 on a slab's vertices rather than the
   // plane's cut, 7.0 / 13.5 / 18.0 as the most forward vertex before the deepest dip).
   // The plane at t = 1/4 crosses the right fang below the lip's overhang, so the profile has two
@@ -378,8 +378,9 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   // the hair behind the small ear)
   EXPECT_LT(spread_of(spread, "left_ear_upper_back"), 0.09);
   EXPECT_LT(spread_of(spread, "right_ear_upper_back"), 0.05);
-  // the vermilion borders on the plane's cut (as above): upper 1.7 / 2.8 / 3.5 % (6.5 / 3.4 / 2.6 on a
-  // slab's vertices, 11.7 / 12.0 / 5.0 before the chord rule), lower 4.7 / 1.6 / 4.1 (4.9 / 5.4 / 5.2)
+  // the vermilion borders on the plane's cut (as above): upper 1.9 / 2.4 / 1.7 % (1.7 / 2.8 / 3.5 with the
+  // chord from the open mouth's rim and ending at the nose base, 6.5 / 3.4 / 2.6 on a slab's vertices,
+  // 11.7 / 12.0 / 5.0 before the chord rule), lower 4.7 / 1.6 / 4.1 (4.9 / 5.4 / 5.2)
   for(const char* name : {"upper_lip_top_right", "upper_lip_top_mid", "upper_lip_top_left"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
   for(const char* name : {"lower_lip_bottom_right", "lower_lip_bottom_mid", "lower_lip_bottom_left"}) EXPECT_LT(spread_of(spread, name), 0.065) << name;
   // the lid points are where the rim crosses the plane at their fraction, on a rim edge: 0.2-4.2 %
@@ -403,7 +404,8 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
   // the lower back points on the auricle's outline at half its peak protrusion: 5.6 / 2.4 % (13.9 / 14.1
   // as the ear feature vertex farthest back, which jumped between the rim and the sulcus behind it)
   for(const char* name : {"right_ear_lower_back", "left_ear_lower_back"}) EXPECT_LT(spread_of(spread, name), 0.08) << name;
-  // all 53: measured 3.18 % on average, 47 within 5 % (3.14 and 47 with the ear's top and bottom replaced
+  // all 53: measured 3.12 % on average, 47 within 5 % (3.16 with the upper vermilion's chord from the
+  // open mouth's rim; before the ear tops on the helix rim's crest 3.18, and 3.14 and 47 with the ear's top and bottom replaced
   // together by the part's; 3.18 and 47 with the midline points anywhere
   // across the band; 3.56 and 46 with the lower back points as feature
   // vertices; 3.61 and 45 with the columella half way to the
@@ -490,13 +492,35 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeWithItsTwiceSubdividedCopy)
   EXPECT_EQ(runs[2].k_rule, "radius");
   // measured: ear bottoms 2.9 / 4.0 %, middles 0.4 / 1.7; the ear tops 3.4 / 1.8 on the helix rim's
   // crest (7.6 / 3.4 at the vertex nearest the apex of the helix's flat arc: the input's lay on the
-  // rim's inner flank); all 53 1.26 % on average, 52 within 5 % (upper_lip_top_mid 5.02, which moves
-  // down 0.5 units with each Loop step as the subdivision rounds the vermilion border)
+  // rim's inner flank); the upper vermilion border 0.9 % (5.0 with the chord from the open mouth's rim,
+  // whose farthest point was on the lip's curl into the mouth and moved down 0.5 units with each Loop
+  // step); all 53 1.06 % on average, every one within 5 % (1.26 and 52)
   for(const char* name : {"right_ear_bottom", "left_ear_bottom", "right_ear_middle", "left_ear_middle"})
     EXPECT_LT(spread_of(spread, name), 0.055) << name;
   for(const char* name : {"right_ear_top", "left_ear_top"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
-  EXPECT_GE(within_bar(spread), 51u);
-  EXPECT_LT(mean_spread(spread), 0.017);
+  for(const char* name : {"upper_lip_top_right", "upper_lip_top_mid", "upper_lip_top_left"}) EXPECT_LT(spread_of(spread, name), 0.03) << name;
+  EXPECT_EQ(within_bar(spread), spread.size());
+  EXPECT_LT(mean_spread(spread), 0.014);
+}
+
+// WaltHead's input and Loop copy next to its isotropic copy at the input's mean edge length (CGAL's
+// isotropic remeshing, 8.1k vertices): the three resolutions with a remeshed one. Measured:
+// all 53 within 5 % IOD of each other, 1.62 % on average (52 and 1.61 with the upper vermilion's chord
+// from the open mouth's rim, upper_lip_top_mid 5.2 once the others had moved)
+TEST(HeadRobustness, WaltHeadLandmarksAgreeWithASameEdgeIsotropicCopy)
+{
+  if(!fs::exists(walt_path)) GTEST_SKIP() << walt_path << " is missing (/work/shared/data)";
+  const double iod = ground_truth_iod("WaltHead");
+  ASSERT_GT(iod, 0);
+  const Mesh input = read_mesh(walt_path);
+  const std::vector<Resolution> runs{run_at("input", input), run_at("loop", loop_subdivided(input, 1)),
+                                     run_at("remeshed", isotropically_remeshed_to(input, mean_edge_length(input)))};
+  std::vector<std::string> not_everywhere;
+  const auto spread = print_resolution_table("WaltHead", runs, iod, not_everywhere);
+  EXPECT_TRUE(not_everywhere.empty());
+  EXPECT_EQ(spread.size(), 53u);
+  EXPECT_EQ(within_bar(spread), spread.size());
+  EXPECT_LT(mean_spread(spread), 0.021);
 }
 
 // mannequin-devil's Loop copy subdivided again (207k vertices, the size the speed bar names)

@@ -704,6 +704,10 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       }
   }
 
+  // the midline band of the nose's points, and the subnasale, which also ends the upper lip's profile
+  const double midline_band = std::max(0.02 * frame.scale, m.mean_edge);
+  const internal::Surface_hit subnasale =
+      profile.nose_tip != none && profile.nose_base != none ? internal::subnasale_seen_from_below(c, profile, midline_band) : internal::Surface_hit{};
   // lips
   {
     const std::size_t right = primary_vertex("right_mouth_corner"), left = primary_vertex("left_mouth_corner");
@@ -809,17 +813,21 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
 
       // the vermilion borders. Below the lip line: the most forward point before the labiomental fold,
       // so that a protruding chin is not taken. Above it: the point farthest in front of the chord
-      // from the lip's edge (the rim of an open mouth, the first bin above the groove of a closed one)
-      // to the profile's end at the nose base. The upper lips of the sample heads are nearly upright,
-      // so their most forward vertex was any of several along them; and stopping at the deepest dip
-      // (the superior labial sulcus) took sampling noise where the profile ends at the sulcus, which is
-      // the mannequin's nose base: a dip of 0.03 mouth widths on its Loop copy.
+      // from the profile's first point above the lip line to its end at the nose base or, where higher,
+      // the subnasale. The upper lips of the sample heads are nearly upright, so their most forward
+      // vertex was any of several along them; and stopping at the deepest dip (the superior labial
+      // sulcus) took sampling noise where the profile ends at the sulcus, which is the mannequin's nose
+      // base: a dip of 0.03 mouth widths on its Loop copy. The chord does not start at the rim of an
+      // open mouth: WaltHead's lip curls into the mouth, its rim 0.2 mouth widths behind the lip's
+      // front, and the chord from there was steep enough to take the curl, which each Loop step
+      // rounded lower. Nor does it end at the nose base alone: WaltHead's (a shallow dip on its upper
+      // lip) lies on the vermilion's upper slope on the input, above the sulcus on its copies.
       auto upper_vermilion = [&](const std::vector<std::size_t>& front) {
         const auto filled = [](std::size_t f) { return f != none; };
         const auto first = std::find_if(front.begin(), front.end(), filled);
         const auto last = std::find_if(front.rbegin(), front.rend(), filled);
         if(first == front.end()) return none;
-        const Eigen::Vector3d &a = open_mouth ? upper_hit.point : at[*first], &e = at[*last];
+        const Eigen::Vector3d &a = at[*first], &e = at[*last];
         std::size_t best = none;
         double best_gap = -std::numeric_limits<double>::infinity();
         for(std::size_t f : front) {
@@ -845,7 +853,8 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       };
       const bool have_upper = upper_hit.vertex != none, have_lower = lower_hit.vertex != none;
       const double upper_z = upper_hit.point.z(), lower_z = lower_hit.point.z();
-      const double upper_end = std::max(std::min(upper_z + options.lip_search_height * width, nose_base), upper_z + bin);
+      const double upper_top = subnasale.vertex != none ? std::max(nose_base, subnasale.point.z()) : nose_base;
+      const double upper_end = std::max(std::min(upper_z + options.lip_search_height * width, upper_top), upper_z + bin);
       const std::size_t top = have_upper ? upper_vermilion(front_profile(upper_z, upper_end)) : none;
       const std::size_t bottom = have_lower ? lower_vermilion(front_profile(lower_z, lower_z - options.lip_search_height * width)) : none;
       add_surface_point(std::string("upper_lip_top_") + p.suffix, hit_of(top), "lips", have_upper ? "no profile point above the lip line" : no_line);
@@ -860,11 +869,10 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     // forward: a point between vertices, so that it does not move by up to half an edge with the
     // sampling, then moved onto the midline plane (`internal::Midline_cut`) as the columella and the
     // subnasale are (`vertex` is the mesh vertex nearest the frontmost point)
-    const double band = std::max(0.02 * frame.scale, m.mean_edge);
     const internal::Midline_cut midline(c, m.triangles);
     auto on_midline = [&](const Eigen::Vector3d& p) { return midline.nearest(p, 3 * m.mean_edge); };
     auto add_midline_point = [&](const std::string& name, double z, const std::string& why_not) {
-      const internal::Surface_hit hit = internal::frontmost_point_at_height(m, profile.tip.x(), band, z);
+      const internal::Surface_hit hit = internal::frontmost_point_at_height(m, profile.tip.x(), midline_band, z);
       if(hit.vertex == none) landmarks.missing.push_back({name, why_not});
       else landmarks.landmarks.push_back({name, frame.from_canonical(on_midline(hit.point)), std::int64_t(hit.vertex), "nose"});
     };
@@ -890,11 +898,10 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       // the columella half way down to the subnasale (not to the nose base, which a level underside
       // hides). The underside can run almost level there, where a cut at one height is ill-conditioned
       // (WaltHead's goes 4 mm back over 0.3 mm of height): the frontmost vertex within half an edge of it
-      const internal::Surface_hit subnasale = internal::subnasale_seen_from_below(c, profile, band);
       std::size_t columella = none;
       const double z = 0.5 * (profile.tip.z() + subnasale.point.z()), half = std::max(0.5 * m.mean_edge, 0.005 * frame.scale);
       for(std::size_t i = 0; i < n; ++i)
-        if(std::abs(c[i].x() - profile.tip.x()) <= band && std::abs(c[i].z() - z) <= half && (columella == none || c[i].y() > c[columella].y()))
+        if(std::abs(c[i].x() - profile.tip.x()) <= midline_band && std::abs(c[i].z() - z) <= half && (columella == none || c[i].y() > c[columella].y()))
           columella = i;
       add_surface_point("columella", {columella == none ? Eigen::Vector3d::Zero() : on_midline(c[columella]), columella}, "nose",
                         "no midline vertex half way between the nose tip and the subnasale");
