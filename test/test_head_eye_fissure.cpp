@@ -99,12 +99,39 @@ TEST(EyeFissure, SpurBelowTheInnerEndIsNotTheCorner)
   EXPECT_NEAR(g.canonical[fissure.inner].x(), g.centre - g.half, 2 * diagonal);
   EXPECT_NEAR(g.canonical[fissure.inner].z(), g.z0, 2 * diagonal);
   EXPECT_NEAR(g.canonical[fissure.outer].x(), g.centre + g.half, diagonal);
-  // with a band wide enough to hold the whole spur, its medial end would be taken
+  // with a band wide enough to hold the whole spur (and no weight on the height, which alone takes
+  // the corner partway down this spur), its medial end would be taken
   HF::Eye_fissure_options no_band;
   no_band.band_half_width = 10;
+  no_band.inner_corner_height_weight = 0;
   const HF::Eye_fissure unbanded = HF::find_eye_fissure(g.mesh, g.canonical, g.profile, HF::right_eye, no_band);
   ASSERT_TRUE(unbanded.found()) << unbanded.problem;
   EXPECT_LT(g.canonical[unbanded.inner].z(), g.z0 - 0.2);
+}
+
+TEST(EyeFissure, SteepRunDownFromTheInnerEndIsNotTheCorner)
+{
+  // a run from the fissure's inner end down the nose's side wall, 8 times as steep as it is medial:
+  // inside a band tall enough to hold it, its lowest vertices are the crease's most medial ones
+  // (0.0375 medial of the fissure's end). Weighted by their height from the crease's median (0.15 x
+  // 0.3 = 0.045 at the bottom), they are not the corner; unweighted, the bottom is.
+  Grooved_face spec;
+  spec.spur_from = {0.40, -0.1};
+  spec.spur_to = {0.3625, -0.4};
+  const Grooved_face g = make_grooved_face(true, spec);
+  HF::Eye_fissure_options tall_band;
+  tall_band.band_half_width = 0.35;
+  const HF::Eye_fissure fissure = HF::find_eye_fissure(g.mesh, g.canonical, g.profile, HF::right_eye, tall_band);
+  ASSERT_TRUE(fissure.found()) << fissure.problem;
+  const double diagonal = std::sqrt(2.0) * g.h;
+  EXPECT_NEAR(g.canonical[fissure.inner].x(), g.centre - g.half, 2 * diagonal);
+  EXPECT_NEAR(g.canonical[fissure.inner].z(), g.z0, 2 * diagonal);
+  HF::Eye_fissure_options unweighted = tall_band;
+  unweighted.inner_corner_height_weight = 0;
+  const HF::Eye_fissure nearest = HF::find_eye_fissure(g.mesh, g.canonical, g.profile, HF::right_eye, unweighted);
+  ASSERT_TRUE(nearest.found()) << nearest.problem;
+  EXPECT_LT(g.canonical[nearest.inner].z(), g.z0 - 0.2);
+  EXPECT_LT(g.canonical[nearest.inner].x(), g.canonical[fissure.inner].x());
 }
 
 TEST(EyeFissure, StrongFragmentOfAWiderCreaseIsNotTheFissure)

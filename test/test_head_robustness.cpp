@@ -525,10 +525,12 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeWithASameEdgeIsotropicCopy)
 
 // mannequin-devil's Loop copy subdivided again (207k vertices, the size the speed bar names)
 // next to the input and its first Loop copy: the mannequin was tested only at 13k vertices and
-// below besides its 52k Loop copy. Measured: all 53 1.94 % apart on average, 51 within 5 %; the
-// misses are the right eye's inner sixth lid points 6.6 / 5.6 (the inner corner 3.0); the left
-// nostril is 1.3 % (6.6 when its feature vertex, 1.27 half widths out on the Loop-twice copy, went to
-// the alar-base fallback beyond 1.25). Against the ground truth the medians are 4.97 / 4.39 / 4.36 %.
+// below besides its 52k Loop copy. Measured: all 53 within 5 % of each other, 1.67 % apart on
+// average (1.94 and 51 with the right inner corner at the crease vertex nearest the midline, which on
+// the Loop-twice copy lay on the crease's run down the nose's side wall, 0.38 units below the input's:
+// the right eye's inner sixth lid points were 6.6 / 5.6 % apart); the left nostril is 1.3 % (6.6 when
+// its feature vertex, 1.27 half widths out on the Loop-twice copy, went to the alar-base fallback
+// beyond 1.25). Against the ground truth the medians are 4.97 / 4.39 / 4.36 %.
 TEST(HeadRobustness, MannequinLandmarksAgreeWithItsTwiceSubdividedCopy)
 {
   if(!fs::exists(mannequin_path)) GTEST_SKIP() << mannequin_path << " is missing (run ./setup.sh samples)";
@@ -545,8 +547,9 @@ TEST(HeadRobustness, MannequinLandmarksAgreeWithItsTwiceSubdividedCopy)
                           "right_mouth_corner", "left_mouth_corner", "right_ear_top", "left_ear_top", "right_ear_bottom", "left_ear_bottom"})
     EXPECT_LT(spread_of(spread, name), 0.05) << name;
   for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
-  EXPECT_GE(within_bar(spread), 49u);
-  EXPECT_LT(mean_spread(spread), 0.027);
+  EXPECT_EQ(spread.size(), 53u);
+  EXPECT_EQ(within_bar(spread), spread.size());
+  EXPECT_LT(mean_spread(spread), 0.022);
   for(double median : medians_against_truth("mannequin-devil", runs)) EXPECT_LE(median, 0.05);
 }
 

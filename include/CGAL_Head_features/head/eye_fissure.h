@@ -58,6 +58,15 @@ struct Eye_fissure_options {
   /// 0.06; mannequin-devil's corners are the same from 0.08 up. The canthal tilt, ~5 degrees, raises
   /// the ends of a 0.6 L fissure only ~0.03 L.
   double band_half_width = 0.1;
+  /// the inner corner is the band's crease vertex that minimises its distance from the midline plus
+  /// this times its height from the crease's median height: medially the crease can run on down the
+  /// nose's side wall, steeper than 1 / 0.15 (about 81 degrees), and the corner is where the fissure
+  /// turns into it, not where that run leaves the band. Measured: with 0 (the vertex nearest the
+  /// midline) mannequin-devil's Loop-twice copy's right inner corner lay on that run at the band's
+  /// lower edge, 0.38 units below its input's; at 0.12-0.15 it is the turn, 0.19 units higher, and
+  /// none of the other twelve meshes measured moves; 0.1 leaves it on the run; at 0.2 the input's
+  /// left inner corner moves 0.28 units and the input's median error goes 4.97 -> 5.03 % IOD.
+  double inner_corner_height_weight = 0.15;
   double min_length = 0.35;          ///< a plausible fissure spans at least this laterally ...
   double max_length = 1.2;           ///< ... and at most this
   double max_slope = 0.6;            ///< |dz / dx| of its end-to-end line (~31 degrees)
@@ -133,9 +142,9 @@ Eigen::Vector3d farthest_threshold_crossing(const TriangleMesh& tm, typename boo
 /// the taken one's: then that one is taken (the fold below the lower lid
 /// is concave too; on mannequin-devil's 2.25x coarser isotropic copy it is the more concave one,
 /// and the right outer corner was 15.3 % IOD off the ground truth, 6.0 with this rule).
-/// The corners are the crease vertices closest to (inner) and farthest from (outer) the midline
-/// among those within `band_half_width` L of the crease's concavity-weighted median height; the
-/// outer corner's position is where k2, linear along the edges, crosses the threshold beyond it
+/// The corners are the crease vertices closest to (inner; `inner_corner_height_weight`) and farthest
+/// from (outer) the midline among those within `band_half_width` L of the crease's concavity-weighted
+/// median height; the outer corner's position is where k2, linear along the edges, crosses the threshold beyond it
 /// (k2 counts as 0 outside the window).
 ///
 /// \param canonical the canonical position per vertex index
@@ -149,7 +158,7 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
   if(eye != right_eye && eye != left_eye) throw Invalid_input("find_eye_fissure: the eye must be right_eye or left_eye");
   if(canonical.size() != num_vertices(tm)) throw Invalid_input("find_eye_fissure: one canonical position per vertex expected");
   if(!(options.window_lateral > options.window_medial) || !(options.crease_factor > 0) || !(options.link_distance > 0) ||
-     !(options.band_half_width > 0) || !(options.strongest_crease_factor >= options.crease_factor) || !(options.crease_factor_step > 0) ||
+     !(options.band_half_width > 0) || !(options.inner_corner_height_weight >= 0) || !(options.strongest_crease_factor >= options.crease_factor) || !(options.crease_factor_step > 0) ||
      !(options.min_share_of_widest >= 0 && options.min_share_of_widest <= 1) ||
      !(options.max_length > options.min_length) || !(options.max_slope > 0))
     throw Invalid_input("find_eye_fissure: inconsistent options");
@@ -203,10 +212,13 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
         break;
       }
     std::size_t inner = Face_profile::no_vertex, outer = Face_profile::no_vertex;
+    auto inner_score = [&](std::size_t i) {
+      return lateral(canonical[i]) + options.inner_corner_height_weight * std::abs(canonical[i].z() - median);
+    };
     for(std::size_t i : cluster) {
       if(std::abs(canonical[i].z() - median) > options.band_half_width * L) continue;
       const double d = lateral(canonical[i]);
-      if(inner == Face_profile::no_vertex || d < lateral(canonical[inner])) inner = i;
+      if(inner == Face_profile::no_vertex || inner_score(i) < inner_score(inner)) inner = i;
       if(outer == Face_profile::no_vertex || d > lateral(canonical[outer])) outer = i;
     }
     return std::pair{inner, outer};
