@@ -263,9 +263,10 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
   // eye's fissure rule, whose inner corner bounds the nose's half width)
   for(const char* name : {"right_nostril", "left_nostril"}) EXPECT_LT(spread_of(spread, name), 0.06) << name;
   // the upper vermilion border is the profile point farthest in front of the chord from the profile's
-  // first bin above the lip line (the groove's, on this closed mouth) to the nose base: measured 5.3 / 4.9 / 2.4 % (right / mid / left; 5.7 / 3.3 / 2.4 with the stomion, the
-  // chord's lower end, at the parabola's bottom; 7.0 / 3.5 / 2.0 on a slab's vertices rather than the
-  // plane's cut, 7.0 / 13.5 / 18.0 as the most forward vertex before the deepest dip).
+  // first bin above the lip line (the groove's, on this closed mouth) to the nose base: measured
+  // 5.3 / 4.9 / 2.4 % (right / mid / left; 5.7 / 3.3 / 2.4 with the stomion, the chord's lower end,
+  // at the parabola's bottom; 7.0 / 3.5 / 2.0 on a slab's vertices rather than the plane's cut,
+  // 7.0 / 13.5 / 18.0 as the most forward vertex before the deepest dip).
   // The plane at t = 1/4 crosses the right fang below the lip's overhang, so the profile has two
   // prominences; with the nose base in the sulcus of the lip (above) the chord's end moved with the
   // sampling and the right point took one or the other, 15.8 % apart
@@ -492,9 +493,9 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeWithItsTwiceSubdividedCopy)
   EXPECT_EQ(runs[2].k_rule, "radius");
   // measured: ear bottoms 2.9 / 4.0 %, middles 0.4 / 1.7; the ear tops 3.4 / 1.8 on the helix rim's
   // crest (7.6 / 3.4 at the vertex nearest the apex of the helix's flat arc: the input's lay on the
-  // rim's inner flank); the upper vermilion border 0.9 % (5.0 with the chord from the open mouth's rim,
-  // whose farthest point was on the lip's curl into the mouth and moved down 0.5 units with each Loop
-  // step); all 53 1.06 % on average, every one within 5 % (1.26 and 52)
+  // rim's inner flank); the upper vermilion border 0.9 / 0.9 / 1.7 % (the midline's 5.0 with the chord
+  // from the open mouth's rim, whose farthest point was on the lip's curl into the mouth and moved
+  // down 0.5 units with each Loop step); all 53 1.06 % on average, every one within 5 % (1.26 and 52)
   for(const char* name : {"right_ear_bottom", "left_ear_bottom", "right_ear_middle", "left_ear_middle"})
     EXPECT_LT(spread_of(spread, name), 0.055) << name;
   for(const char* name : {"right_ear_top", "left_ear_top"}) EXPECT_LT(spread_of(spread, name), 0.05) << name;
@@ -505,8 +506,9 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeWithItsTwiceSubdividedCopy)
 
 // WaltHead's input and Loop copy next to its isotropic copy at the input's mean edge length (CGAL's
 // isotropic remeshing, 8.1k vertices): the three resolutions with a remeshed one. Measured:
-// all 53 within 5 % IOD of each other, 1.62 % on average (52 and 1.61 with the upper vermilion's chord
-// from the open mouth's rim, upper_lip_top_mid 5.2 once the others had moved)
+// all 53 within 5 % IOD of each other, 1.62 % on average (1.61 before the upper vermilion's chord
+// started above an open mouth's rim and reached the subnasale; 52 with the new start alone, the
+// profile ending at the nose base: upper_lip_top_mid 5.2 %)
 TEST(HeadRobustness, WaltHeadLandmarksAgreeWithASameEdgeIsotropicCopy)
 {
   if(!fs::exists(walt_path)) GTEST_SKIP() << walt_path << " is missing (/work/shared/data)";

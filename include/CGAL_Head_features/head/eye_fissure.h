@@ -144,8 +144,8 @@ Eigen::Vector3d farthest_threshold_crossing(const TriangleMesh& tm, typename boo
 /// and the right outer corner was 15.3 % IOD off the ground truth, 6.0 with this rule).
 /// The corners are the crease vertices closest to (inner; `inner_corner_height_weight`) and farthest
 /// from (outer) the midline among those within `band_half_width` L of the crease's concavity-weighted
-/// median height; the outer corner's position is where k2, linear along the edges, crosses the threshold beyond it
-/// (k2 counts as 0 outside the window).
+/// median height; the outer corner's position is where k2, linear along the edges, crosses the
+/// threshold beyond it (k2 counts as 0 outside the window).
 ///
 /// \param canonical the canonical position per vertex index
 /// \param profile the midline profile; without nose tip, root and length no window can be placed
@@ -158,7 +158,8 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
   if(eye != right_eye && eye != left_eye) throw Invalid_input("find_eye_fissure: the eye must be right_eye or left_eye");
   if(canonical.size() != num_vertices(tm)) throw Invalid_input("find_eye_fissure: one canonical position per vertex expected");
   if(!(options.window_lateral > options.window_medial) || !(options.crease_factor > 0) || !(options.link_distance > 0) ||
-     !(options.band_half_width > 0) || !(options.inner_corner_height_weight >= 0) || !(options.strongest_crease_factor >= options.crease_factor) || !(options.crease_factor_step > 0) ||
+     !(options.band_half_width > 0) || !(options.inner_corner_height_weight >= 0) ||
+     !(options.strongest_crease_factor >= options.crease_factor) || !(options.crease_factor_step > 0) ||
      !(options.min_share_of_widest >= 0 && options.min_share_of_widest <= 1) ||
      !(options.max_length > options.min_length) || !(options.max_slope > 0))
     throw Invalid_input("find_eye_fissure: inconsistent options");
