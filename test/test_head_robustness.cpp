@@ -506,9 +506,10 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeWithItsTwiceSubdividedCopy)
 
 // WaltHead's input and Loop copy next to its isotropic copy at the input's mean edge length (CGAL's
 // isotropic remeshing, 8.1k vertices): the three resolutions with a remeshed one. Measured:
-// all 53 within 5 % IOD of each other, 1.62 % on average (1.61 before the upper vermilion's chord
-// started above an open mouth's rim and reached the subnasale; 52 with the new start alone, the
-// profile ending at the nose base: upper_lip_top_mid 5.2 %)
+// all 53 within 5 % IOD of each other, 1.56 % on average (1.61 before the upper vermilion's chord
+// started above an open mouth's rim and the middle one reached the subnasale; 52 with the new start
+// alone, the profile ending at the nose base: upper_lip_top_mid 5.2 %; 1.62 with the side planes'
+// profiles reaching the subnasale too)
 TEST(HeadRobustness, WaltHeadLandmarksAgreeWithASameEdgeIsotropicCopy)
 {
   if(!fs::exists(walt_path)) GTEST_SKIP() << walt_path << " is missing (/work/shared/data)";
@@ -522,7 +523,7 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeWithASameEdgeIsotropicCopy)
   EXPECT_TRUE(not_everywhere.empty());
   EXPECT_EQ(spread.size(), 53u);
   EXPECT_EQ(within_bar(spread), spread.size());
-  EXPECT_LT(mean_spread(spread), 0.021);
+  EXPECT_LT(mean_spread(spread), 0.02);
 }
 
 // mannequin-devil's Loop copy subdivided again (207k vertices, the size the speed bar names)

@@ -813,15 +813,18 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
 
       // the vermilion borders. Below the lip line: the most forward point before the labiomental fold,
       // so that a protruding chin is not taken. Above it: the point farthest in front of the chord
-      // from the profile's first point above the lip line to its end at the nose base or, where higher,
-      // the subnasale. The upper lips of the sample heads are nearly upright, so their most forward
-      // vertex was any of several along them; and stopping at the deepest dip (the superior labial
-      // sulcus) took sampling noise where the profile ends at the sulcus, which is the mannequin's nose
-      // base: a dip of 0.03 mouth widths on its Loop copy. The chord does not start at the rim of an
-      // open mouth: WaltHead's lip curls into the mouth, its rim 0.2 mouth widths behind the lip's
-      // front, and the chord from there was steep enough to take the curl, which each Loop step
-      // rounded lower. Nor does it end at the nose base alone: WaltHead's (a shallow dip on its upper
-      // lip) lies on the vermilion's upper slope on the input, above the sulcus on its copies.
+      // from the profile's first point above the lip line to its end at the nose base or, on the
+      // middle plane (t = 1/2) and where higher, the subnasale. The upper lips of the sample heads are
+      // nearly upright, so their most forward vertex was any of several along them; and stopping at
+      // the deepest dip (the superior labial sulcus) took sampling noise where the profile ends at the
+      // sulcus, which is the mannequin's nose base: a dip of 0.03 mouth widths on its Loop copy. The
+      // chord does not start at the rim of an open mouth: WaltHead's lip curls into the mouth, its rim
+      // 0.2 mouth widths behind the lip's front, and the chord from there was steep enough to take the
+      // curl, which each Loop step rounded lower. Nor does the middle one end at the nose base alone:
+      // WaltHead's (a shallow dip on its upper lip) lies on the vermilion's upper slope on the input,
+      // above the sulcus on its copies. The subnasale is the midline's corner: up to its height the
+      // side planes' points climbed 0.8 and 1.2 units above the input's on WaltHead's same-edge and
+      // 1.5x coarser copies.
       auto upper_vermilion = [&](const std::vector<std::size_t>& front) {
         const auto filled = [](std::size_t f) { return f != none; };
         const auto first = std::find_if(front.begin(), front.end(), filled);
@@ -853,7 +856,8 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       };
       const bool have_upper = upper_hit.vertex != none, have_lower = lower_hit.vertex != none;
       const double upper_z = upper_hit.point.z(), lower_z = lower_hit.point.z();
-      const double upper_top = subnasale.vertex != none ? std::max(nose_base, subnasale.point.z()) : nose_base;
+      const bool middle_plane = p.t == 0.5;  // half way between the corners, through the philtrum
+      const double upper_top = subnasale.vertex != none && middle_plane ? std::max(nose_base, subnasale.point.z()) : nose_base;
       const double upper_end = std::max(std::min(upper_z + options.lip_search_height * width, upper_top), upper_z + bin);
       const std::size_t top = have_upper ? upper_vermilion(front_profile(upper_z, upper_end)) : none;
       const std::size_t bottom = have_lower ? lower_vermilion(front_profile(lower_z, lower_z - options.lip_search_height * width)) : none;
