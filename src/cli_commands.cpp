@@ -16,6 +16,7 @@ const std::vector<Command>& commands()
     {"terrain", "airborne points -> TIN -> slope, aspect, H, K grids (and tree crowns)", &run_terrain_command},
     {"features", "find the features of each head area with its own recipe (seed 000 §4.5)", &run_features_command},
     {"landmarks", "find the control points of a head from its area features", &run_landmarks_command},
+    {"face-model", "build the face shape model of annotated heads (for auto --face-model)", &run_face_model_command},
     // subcommands: add one line per subcommand here
   };
   return table;

@@ -27,6 +27,7 @@ int run_curvature_command(const std::vector<std::string>& args);
 int run_select_command(const std::vector<std::string>& args);
 int run_auto_command(const std::vector<std::string>& args);   // cli_head.cpp
 int run_areas_command(const std::vector<std::string>& args);  // cli_head.cpp
+int run_face_model_command(const std::vector<std::string>& args);  // cli_head.cpp
 int run_features_command(const std::vector<std::string>& args);   // cli_head_steps.cpp
 int run_landmarks_command(const std::vector<std::string>& args);  // cli_head_steps.cpp
 int run_terrain_command(const std::vector<std::string>& args);  // cli_terrain.cpp

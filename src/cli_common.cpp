@@ -4,6 +4,9 @@
 #include <CGAL_Head_features/exceptions.h>
 
 #include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -142,6 +145,17 @@ int run_guarded(const std::string& command, int (*body)(const std::vector<std::s
     std::cerr << "head_features " << command << ": internal error: " << e.what() << "\n";
     return exit_task_failed;
   }
+}
+
+std::string read_text_file(const std::string& path)
+{
+  std::error_code ec;
+  if(std::filesystem::is_directory(path, ec)) throw Io_error(path + ": is a directory, not a file");
+  std::ifstream in(path, std::ios::binary);
+  if(!in) throw Io_error(path + ": cannot open: " + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 } // namespace cli

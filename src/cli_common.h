@@ -78,6 +78,9 @@ std::string required_input(const Arguments& args, const std::string& command);
 int run_guarded(const std::string& command, int (*body)(const std::vector<std::string>&),
                 const std::vector<std::string>& args);
 
+/// the whole content of the file at `path`; throws `Io_error` when it is a directory or cannot be opened.
+std::string read_text_file(const std::string& path);
+
 } // namespace cli
 } // namespace CGAL_Head_features
 

@@ -1,12 +1,14 @@
 // Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
 // `head_features auto` (areas and landmarks) and `head_features areas` (areas only).
 
+#include "atomic_output.h"
 #include "cli_commands.h"
 #include "cli_common.h"
 #include "head_pipeline.h"
 #include "head_step_pictures.h"
 
 #include <charconv>
+#include <cstdio>
 #include <chrono>
 #include <iostream>
 
@@ -29,6 +31,11 @@ int head_command(const std::vector<std::string>& raw, const std::string& command
       {"k", true, false, "rings of the area morphology (overrides --k-rule)"},
       {"final-dilation", true, false, "rings of the final dilation, or off (default: the same k)"},
       {"step-pictures", false, false, "also write steps_1_curvature.png ... steps_5_landmarks.png, one per pipeline step"},
+      {"face-model", true, false, "the face shape model (JSON of `head_features face-model`) the landmarks are checked "
+                                  "against (default: the built-in model; off: no check and no face score)"},
+      {"min-face-score", true, false, "below this face score (share of the model's landmarks found where a face has "
+                                      "them) exit 3 'no head found' (default 0.5)"},
+      {"force", false, false, "write the outputs even when the face score is below --min-face-score (exit 0, with a warning)"},
       {"quiet", false, false, "no progress and no summary"}};
   const Arguments args(raw, flags);
   if(args.help_requested()) {
@@ -85,6 +92,17 @@ int head_command(const std::vector<std::string>& raw, const std::string& command
   }
   options.find_landmarks = landmarks;
   options.find_features = landmarks;
+  if(const auto model = args.get("face-model"); model && *model == "off") {
+    options.face_model = Face_shape_model{};
+  } else if(model) {
+    try {
+      options.face_model = face_shape_model_from_json(parse_json(read_text_file(*model)));
+    } catch(const Invalid_input& e) {
+      throw Io_error(*model + ": " + e.what());
+    }
+  }
+  const double min_face_score = args.get_number("min-face-score", 0.5);
+  if(!(min_face_score >= 0 && min_face_score <= 1)) throw Usage_error(command + ": --min-face-score must lie in [0, 1]");
 
   Progress progress(args.has("quiet"));
   progress.step("reading");
@@ -98,17 +116,33 @@ int head_command(const std::vector<std::string>& raw, const std::string& command
     const std::string& r = result.frame.reason;
     throw Task_failed(r.rfind("no head found", 0) == 0 ? r : "no head found: " + r);
   }
+  const double face_score = result.face_check.face_score;
+  const bool face_like = !landmarks || options.face_model.empty() || face_score >= min_face_score;
+  std::string face_message;
+  if(!face_like) {
+    char buffer[200];
+    std::snprintf(buffer, sizeof buffer, "no head found: only %zu of the face model's %zu landmarks lie where a face has them "
+                  "(face score %.2f < %.2f)", result.face_check.fit.n_inliers, result.face_check.fit.n_model, face_score,
+                  min_face_score);
+    face_message = buffer;
+    if(!args.has("force")) throw Task_failed(face_message);
+  }
   progress.step("writing");
   write_head_outputs(*output, input, mesh, read, result, {{"read", read_seconds}}, landmarks);
   if(args.has("step-pictures")) write_head_step_pictures(*output, mesh, result, {600, std::filesystem::path(input).stem().string()});
   progress.done();
+  if(!face_like) std::cerr << "head_features " << command << ": warning: " << face_message << " (--force: outputs written)\n";
   if(!args.has("quiet")) {
     std::cout << command << ": frame " << result.frame.method << " (confidence " << result.frame.confidence << "), areas mode "
               << area_mode_name(result.areas.mode) << ", k "
               << result.areas.k << ", areas";
     for(int a = 1; a < number_of_head_areas; ++a) std::cout << ' ' << head_area_name(a) << ' ' << result.separation.vertex_count[a];
-    if(landmarks)
+    if(landmarks) {
       std::cout << "; landmarks " << result.landmarks.landmarks.size() << " found, " << result.landmarks.missing.size() << " missing";
+      if(!options.face_model.empty())
+        std::cout << "; face score " << face_score << (result.frame_flipped ? " (frame turned upside down)" : "") << ", "
+                  << result.face_check.replaced.size() + result.face_check.predicted.size() << " placed by the face model";
+    }
     std::cout << "\n";
   }
   return exit_ok;
@@ -116,8 +150,43 @@ int head_command(const std::vector<std::string>& raw, const std::string& command
 
 } // namespace
 
+// `head_features face-model GT.json... -o MODEL.json`: the face shape model of annotated heads.
+int face_model_command(const std::vector<std::string>& raw)
+{
+  const std::vector<Flag> flags{{"o", true, false, "output JSON file"},
+                                {"min-spread", true, false, "the smallest spread of a landmark, in IOD (default 0.05)"}};
+  const Arguments args(raw, flags);
+  if(args.help_requested()) {
+    std::cout << help_text("head_features face-model GT.landmarks.json... -o MODEL.json [--min-spread 0.05]",
+                           "Builds the face shape model (mean landmark constellation and per-landmark spread, by "
+                           "generalised Procrustes analysis) of annotated heads, for `auto --face-model`.",
+                           flags);
+    return exit_ok;
+  }
+  const auto output = args.get("o");
+  if(!output) throw Usage_error("face-model: missing -o MODEL.json");
+  if(args.positional().size() < 2) throw Usage_error("face-model: give at least two annotated heads");
+  Face_shape_model_options model_options;
+  model_options.min_spread = args.get_number("min-spread", model_options.min_spread);
+  if(!(model_options.min_spread > 0)) throw Usage_error("face-model: --min-spread must be positive");
+  std::vector<Landmark_set> examples;
+  std::vector<std::filesystem::path> inputs;
+  for(const auto& path : args.positional()) {
+    try {
+      examples.push_back(annotated_head_in_canonical_coordinates(parse_json(read_text_file(path))));
+    } catch(const Invalid_input& e) {
+      throw Io_error(path + ": " + e.what());
+    }
+    inputs.emplace_back(path);
+  }
+  const Face_shape_model model = build_face_shape_model(examples, model_options);
+  write_file_atomically(*output, [&](std::ostream& os) { write_face_shape_model_json(os, model); }, false, inputs);
+  return exit_ok;
+}
+
 int run_auto_command(const std::vector<std::string>& args) { return head_command(args, "auto", true); }
 int run_areas_command(const std::vector<std::string>& args) { return head_command(args, "areas", false); }
+int run_face_model_command(const std::vector<std::string>& args) { return face_model_command(args); }
 
 } // namespace cli
 } // namespace CGAL_Head_features

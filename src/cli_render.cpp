@@ -61,17 +61,6 @@ const std::vector<Flag>& render_flags()
   return flags;
 }
 
-std::string read_text_file(const fs::path& path)
-{
-  std::error_code ec;
-  if(fs::is_directory(path, ec)) throw Io_error(path.string() + ": is a directory, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if(!in) throw Io_error(path.string() + ": cannot open: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::string lower(std::string text)
 {
   std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return char(std::tolower(c)); });
@@ -88,7 +77,7 @@ Eigen::Vector3d vertex_position(const Mesh& mesh, std::size_t index)
 // array of such objects) or a CSV with rows name,x,y,z (a header row is skipped).
 std::vector<render::Labelled_point> read_labels(const fs::path& path, const Mesh& mesh)
 {
-  const std::string text = read_text_file(path);
+  const std::string text = read_text_file(path.string());
   std::vector<std::pair<std::string, Eigen::Vector3d>> named;
   const auto first = text.find_first_not_of(" \t\r\n");
   if(first != std::string::npos && (text[first] == '{' || text[first] == '[')) {

@@ -43,6 +43,25 @@ std::string frame_json(const Head_frame_estimate& f)
   return os.str();
 }
 
+std::string names_json(const std::vector<std::string>& names)
+{
+  std::string out = "[";
+  for(std::size_t i = 0; i < names.size(); ++i) out += (i ? ", \"" : "\"") + internal::json_escape(names[i]) + "\"";
+  return out + "]";
+}
+
+std::string face_check_json(const Head_pipeline_result& r)
+{
+  const Face_model_check_report& c = r.face_check;
+  std::ostringstream os;
+  os << "{\"face_score\": " << internal::json_number(c.face_score) << ", \"fit_valid\": " << (c.fit.valid ? "true" : "false")
+     << ", \"model_landmarks\": " << c.fit.n_model << ", \"detected\": " << c.fit.n_detected << ", \"inliers\": " << c.fit.n_inliers
+     << ", \"rotation_degrees\": " << internal::json_number(c.fit.valid ? c.fit.transform.rotation_degrees() : NAN)
+     << ", \"frame_flipped\": " << (r.frame_flipped ? "true" : "false") << ", \"replaced\": " << names_json(c.replaced)
+     << ", \"predicted\": " << names_json(c.predicted) << ", \"removed\": " << names_json(c.removed) << "}";
+  return os.str();
+}
+
 render::Rgb area_colour(int area)
 {
   return area == no_area ? render::unlabelled_colour : render::categorical_colour(area);
@@ -81,36 +100,69 @@ Head_pipeline_result run_head_pipeline(const Mesh& mesh, const Head_pipeline_opt
   result.areas = detect_important_areas(work, curvatures, frame.scale, selected, options.areas);
   result.timings.emplace_back("important_areas", seconds_since(start));
 
-  start = Clock::now();
+  // everything after the important areas depends on the frame: run it for each frame hypothesis
+  // and keep the one whose landmarks the face model finds most face-like
+  std::vector<double> mean(n, std::numeric_limits<double>::quiet_NaN());
+  for(auto v : work.vertices())
+    if(curvatures[v].is_valid()) mean[v.idx()] = curvatures[v].mean;
+  std::vector<Eigen::Vector3d> positions(n);
+  for(auto v : mesh.vertices()) positions[v.idx()] = internal::to_eigen(mesh.point(v));
   auto areas = work.add_property_map<Mesh::Vertex_index, std::int32_t>("v:hf_head_area", 0).first;
-  result.separation = separate_head_areas(work, frame, result.nose_tip_vertex, selected, areas, options.separation);
-  result.area_of_vertex.resize(n);
+  auto run_hypothesis = [&](Head_pipeline_result& r, const Head_frame& f) {
+    auto t0 = Clock::now();
+    r.separation = separate_head_areas(work, f, result.nose_tip_vertex, selected, areas, options.separation);
+    r.area_of_vertex.resize(n);
+    for(auto v : work.vertices()) r.area_of_vertex[v.idx()] = areas[v];
+    r.timings.emplace_back("area_separation", seconds_since(t0));
+    // further pipeline steps: add one call per step here
+    if(options.find_features) {
+      Area_feature_step_result features = run_area_feature_step(mesh, r.area_of_vertex);
+      r.features = std::move(features.feature);
+      r.feature_evaluation = std::move(features.evaluation);
+      r.timings.insert(r.timings.end(), features.timings.begin(), features.timings.end());
+    }
+    if(options.find_landmarks) {
+      r.landmarks = find_head_landmarks(mesh, f, r.separation.profile, r.area_of_vertex, mean, result.evaluation,
+                                        options.control_points, nullptr, r.timings);
+      if(!options.face_model.empty()) {
+        t0 = Clock::now();
+        r.face_check = check_landmarks_with_face_model(
+            options.face_model, r.landmarks, positions, [&](const Eigen::Vector3d& p) { return f.to_canonical(p); },
+            [&](const Eigen::Vector3d& c) { return f.from_canonical(c); }, options.face_check);
+        r.timings.emplace_back("face_model", seconds_since(t0));
+      }
+    }
+  };
+
   result.selected.resize(n);
   result.evaluation.assign(n, std::numeric_limits<double>::quiet_NaN());
   result.thresholded.assign(n, 0);
   for(auto v : work.vertices()) {
-    result.area_of_vertex[v.idx()] = areas[v];
     result.selected[v.idx()] = selected[v];
     const double value = quantity_value(curvatures[v], options.areas.quantity);
     result.evaluation[v.idx()] = value;
     result.thresholded[v.idx()] = value >= result.areas.threshold;
   }
-  result.timings.emplace_back("area_separation", seconds_since(start));
-
-  // further pipeline steps: add one call per step here
-  if(options.find_features) {
-    Area_feature_step_result features = run_area_feature_step(mesh, result.area_of_vertex);
-    result.features = std::move(features.feature);
-    result.feature_evaluation = std::move(features.evaluation);
-    result.timings.insert(result.timings.end(), features.timings.begin(), features.timings.end());
-  }
-
-  if(options.find_landmarks) {
-    std::vector<double> mean(n, std::numeric_limits<double>::quiet_NaN());
-    for(auto v : work.vertices())
-      if(curvatures[v].is_valid()) mean[v.idx()] = curvatures[v].mean;
-    result.landmarks = find_head_landmarks(mesh, frame, result.separation.profile, result.area_of_vertex, mean, result.evaluation,
-                                           options.control_points, nullptr, result.timings);
+  run_hypothesis(result, frame);
+  const bool compare_flipped = options.try_flipped_frame && result.frame.method == "auto" && options.find_landmarks &&
+                               !options.face_model.empty();
+  if(compare_flipped) {
+    Head_frame flipped = frame;
+    flipped.up = -frame.up;
+    flipped.right = -frame.right;
+    Head_pipeline_result other;
+    run_hypothesis(other, flipped);
+    if(other.face_check.face_score > result.face_check.face_score) {
+      result.separation = std::move(other.separation);
+      result.area_of_vertex = std::move(other.area_of_vertex);
+      result.features = std::move(other.features);
+      result.feature_evaluation = std::move(other.feature_evaluation);
+      result.landmarks = std::move(other.landmarks);
+      result.face_check = std::move(other.face_check);
+      result.frame.frame = flipped;
+      result.frame_flipped = true;
+    }
+    for(auto& [step, seconds] : other.timings) result.timings.emplace_back(step + "_flipped_frame", seconds);
   }
   return result;
 }
@@ -199,7 +251,7 @@ void write_head_outputs(const std::filesystem::path& output_directory, const std
     for(auto& l : in_file.landmarks) l.vertex = file_vertex_of(read, l.vertex);
     const std::string units = "input units (head size " + internal::json_number(frame.scale) + ")";
     write_file_atomically(out / "landmarks.json", [&](std::ostream& os) {
-      write_landmarks_json(os, in_file, {"\"frame\": " + frame_json(result.frame), "\"units\": \"" + internal::json_escape(units) + "\"",
+      write_landmarks_json(os, in_file, {"\"frame\": " + frame_json(result.frame), "\"face_model\": " + face_check_json(result), "\"units\": \"" + internal::json_escape(units) + "\"",
                                          "\"mesh\": \"" + internal::json_escape(input_path.filename().string()) + "\""});
     }, false, {input_path});
     write_file_atomically(out / "landmarks.pp", [&](std::ostream& os) { write_landmarks_pp(os, in_file, input_path.filename().string()); },
@@ -223,7 +275,8 @@ void write_head_outputs(const std::filesystem::path& output_directory, const std
 
   write_file_atomically(out / "report.json", [&](std::ostream& os) {
     os << "{\n \"input\": \"" << internal::json_escape(input_path.string()) << "\",\n \"vertices\": " << mesh.number_of_vertices()
-       << ",\n \"frame\": " << frame_json(result.frame) << ",\n \"important_areas\": {\"mode\": \"" << area_mode_name(result.areas.mode)
+       << ",\n \"frame\": " << frame_json(result.frame)
+       << ",\n \"face_model\": " << face_check_json(result) << ",\n \"important_areas\": {\"mode\": \"" << area_mode_name(result.areas.mode)
        << "\", \"seed_share\": " << internal::json_number(result.areas.seed_share)
        << ", \"seed_surface_share\": " << internal::json_number(result.areas.seed_surface_share) << ", \"k\": " << result.areas.k
        << ", \"k_rule\": \"" << result.areas.k_rule << "\", \"seed_table_merged\": " << (result.areas.seed_table_merged ? "true" : "false")

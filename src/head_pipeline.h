@@ -23,6 +23,12 @@ struct Head_pipeline_options {
   Control_point_options control_points;
   bool find_landmarks = true;
   bool find_features = true;             ///< the per-area features of seed 000 §4.5 (head_features_step.h, seed recipes)
+  /// the landmark constellation the detections are checked against (empty: no check, no face score).
+  Face_shape_model face_model = default_face_shape_model();
+  Face_model_check_options face_check;
+  /// with an estimated frame, also try it upside down (up and right negated) and keep the frame
+  /// whose landmarks fit the face model better.
+  bool try_flipped_frame = true;
 };
 
 /// what `run_head_pipeline()` computed; `areas_of_vertex` and landmark vertices are mesh indices
@@ -40,6 +46,8 @@ struct Head_pipeline_result {
   std::vector<std::uint8_t> features;        ///< the per-area feature mask per mesh vertex index (empty without find_features)
   std::vector<double> feature_evaluation;    ///< the evaluation each area's recipe thresholded (NaN outside the areas)
   Landmark_set landmarks;                    ///< vertex = mesh vertex index
+  Face_model_check_report face_check;        ///< the face model's fit, face score and replacements
+  bool frame_flipped = false;                ///< the estimated frame was turned upside down (more face-like)
   std::vector<std::pair<std::string, double>> timings;  ///< step name, seconds
 };
 

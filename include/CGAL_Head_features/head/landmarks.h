@@ -17,6 +17,7 @@
 #include <memory>
 #include <ostream>
 #include <sstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,10 @@ struct Landmark {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   std::int64_t vertex = -1;
   std::string area;  ///< the important area it was found in ("nose", "right_eye", "midline", ...)
+  /// how well it fits the face shape model, in [0, 1] (`check_landmarks_with_face_model()`);
+  /// NaN when it was not checked (a landmark the model does not hold).
+  double confidence = std::numeric_limits<double>::quiet_NaN();
+  std::string source = "detector";  ///< "detector", or "face_model" when placed by the model
 };
 
 /// \ingroup HF_head
@@ -101,7 +106,8 @@ inline void write_landmarks_json(std::ostream& os, const Landmark_set& set, cons
     const Landmark& l = set.landmarks[i];
     os << (i ? ",\n" : "\n") << "  {\"name\": \"" << json_escape(l.name) << "\", \"position\": [" << json_number(l.position.x())
        << ", " << json_number(l.position.y()) << ", " << json_number(l.position.z()) << "], \"vertex\": " << l.vertex
-       << ", \"area\": \"" << json_escape(l.area) << "\"}";
+       << ", \"area\": \"" << json_escape(l.area) << "\", \"source\": \"" << json_escape(l.source)
+       << "\", \"confidence\": " << json_number(l.confidence) << "}";
   }
   os << "\n ],\n \"missing\": [";
   for(std::size_t i = 0; i < set.missing.size(); ++i)
@@ -325,6 +331,8 @@ inline Landmark_set landmarks_from_json(const Json_value& document)
     if(const Json_value* vertex = entry.member("vertex"); vertex && vertex->type == Json_value::Type::number)
       l.vertex = std::int64_t(vertex->number);
     if(const Json_value* area = entry.member("area"); area && area->type == Json_value::Type::string) l.area = area->string;
+    if(const Json_value* source = entry.member("source"); source && source->type == Json_value::Type::string) l.source = source->string;
+    if(const Json_value* c = entry.member("confidence"); c && c->type == Json_value::Type::number) l.confidence = c->number;
     set.landmarks.push_back(l);
   }
   if(const Json_value* missing = document.member("missing"); missing && missing->type == Json_value::Type::array)
