@@ -154,10 +154,12 @@ int head_command(const std::vector<std::string>& raw, const std::string& command
 int face_model_command(const std::vector<std::string>& raw)
 {
   const std::vector<Flag> flags{{"o", true, false, "output JSON file"},
-                                {"min-spread", true, false, "the smallest spread of a landmark, in IOD (default 0.05)"}};
+                                {"min-spread", true, false, "the smallest spread of a landmark, in IOD (default 0.05)"},
+                                {"shape-variation", true, false, "the population's coefficient of variation of facial "
+                                                                 "distances, added to the examples' scatter (default 0.07)"}};
   const Arguments args(raw, flags);
   if(args.help_requested()) {
-    std::cout << help_text("head_features face-model GT.landmarks.json... -o MODEL.json [--min-spread 0.05]",
+    std::cout << help_text("head_features face-model GT.landmarks.json... -o MODEL.json [--min-spread 0.05] [--shape-variation 0.07]",
                            "Builds the face shape model (mean landmark constellation and per-landmark spread, by "
                            "generalised Procrustes analysis) of annotated heads, for `auto --face-model`.",
                            flags);
@@ -169,6 +171,8 @@ int face_model_command(const std::vector<std::string>& raw)
   Face_shape_model_options model_options;
   model_options.min_spread = args.get_number("min-spread", model_options.min_spread);
   if(!(model_options.min_spread > 0)) throw Usage_error("face-model: --min-spread must be positive");
+  model_options.shape_variation = args.get_number("shape-variation", model_options.shape_variation);
+  if(!(model_options.shape_variation >= 0)) throw Usage_error("face-model: --shape-variation must not be negative");
   std::vector<Landmark_set> examples;
   std::vector<std::filesystem::path> inputs;
   for(const auto& path : args.positional()) {

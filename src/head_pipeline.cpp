@@ -57,6 +57,7 @@ std::string face_check_json(const Head_pipeline_result& r)
   os << "{\"face_score\": " << internal::json_number(c.face_score) << ", \"fit_valid\": " << (c.fit.valid ? "true" : "false")
      << ", \"model_landmarks\": " << c.fit.n_model << ", \"detected\": " << c.fit.n_detected << ", \"inliers\": " << c.fit.n_inliers
      << ", \"rotation_degrees\": " << internal::json_number(c.fit.valid ? c.fit.transform.rotation_degrees() : NAN)
+     << ", \"fitted_iod\": " << internal::json_number(c.fit.valid ? c.fit.transform.scale : NAN)
      << ", \"frame_flipped\": " << (r.frame_flipped ? "true" : "false") << ", \"replaced\": " << names_json(c.replaced)
      << ", \"predicted\": " << names_json(c.predicted) << ", \"removed\": " << names_json(c.removed) << "}";
   return os.str();

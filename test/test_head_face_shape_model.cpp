@@ -55,7 +55,9 @@ TEST(FaceShapeModel, ProcrustesMeanOfSimilarCopiesIsTheShape)
   std::vector<HF::Landmark_set> examples;
   for(int k = 0; k < 4; ++k) examples.push_back(transformed(truth, some_similarity(4.0 * k, 0.5 + k)));
   examples[2].landmarks.erase(examples[2].landmarks.begin() + 5);  // examples may lack landmarks
-  const HF::Face_shape_model model = HF::build_face_shape_model(examples);
+  HF::Face_shape_model_options without_population;
+  without_population.shape_variation = 0;
+  const HF::Face_shape_model model = HF::build_face_shape_model(examples, without_population);
   ASSERT_EQ(model.names.size(), truth.names.size());
   // the same shape up to the gauge (rotation): compare by a fit
   const HF::Face_shape_fit fit = HF::fit_face_shape_model(model, transformed(truth, HF::Similarity_3{}));
@@ -63,8 +65,15 @@ TEST(FaceShapeModel, ProcrustesMeanOfSimilarCopiesIsTheShape)
   EXPECT_NEAR(fit.transform.scale, 1.0, 1e-6);
   for(std::size_t i = 0; i < model.names.size(); ++i) {
     EXPECT_LT(fit.standardized_residual[i], 1e-6) << model.names[i];
-    EXPECT_DOUBLE_EQ(model.spread[i], HF::Face_shape_model_options{}.min_spread) << model.names[i];
+    EXPECT_DOUBLE_EQ(model.spread[i], without_population.min_spread) << model.names[i];
   }
+  // with the population's variation, a landmark's spread grows with its distance from the centroid
+  const HF::Face_shape_model_options defaults;
+  const HF::Face_shape_model with_population = HF::build_face_shape_model(examples);
+  for(std::size_t i = 0; i < with_population.names.size(); ++i)
+    EXPECT_NEAR(with_population.spread[i],
+                std::max(defaults.min_spread, defaults.shape_variation * with_population.mean[i].norm()), 1e-6)
+        << with_population.names[i];
 }
 
 TEST(FaceShapeModel, FitRecoversSimilarityAndFlagsOutliers)

@@ -34,8 +34,9 @@ namespace CGAL_Head_features {
 struct Face_shape_model {
   std::vector<std::string> names;
   std::vector<Eigen::Vector3d> mean;
-  /// per landmark, the RMS distance of the aligned examples from the mean (IOD units), at least
-  /// the options' floor.
+  /// per landmark, how far a head's landmark may lie from the mean (IOD units, an RMS distance):
+  /// the examples' scatter about the mean combined with the population's (see
+  /// `Face_shape_model_options`).
   std::vector<double> spread;
   std::size_t n_examples = 0;
 
@@ -57,6 +58,12 @@ struct Face_shape_model_options {
   /// truth's uncertainty radii reach 2-5 % IOD) plus the detector's sampling error on a
   /// 10k-vertex head (one mean edge is ~3 % IOD).
   double min_spread = 0.05;
+  /// the population's shape variation as a coefficient of variation of facial distances: a
+  /// landmark at distance d from the constellation's centroid varies by this times d between
+  /// adults. Facial measurements vary by 4-8 % of their mean (Farkas, "Anthropometry of the
+  /// head and face", 1994, tables of means and standard deviations); a handful of examples
+  /// cannot show that spread, so it is added (in quadrature) to what they show.
+  double shape_variation = 0.07;
   /// a landmark seen on fewer examples than this is left out of the model.
   std::size_t min_examples = 2;
   unsigned iterations = 20;
@@ -200,7 +207,8 @@ inline Face_shape_model build_face_shape_model(const std::vector<Landmark_set>& 
     for(std::size_t e = 0; e < n_ex; ++e)
       if(has[e][k]) sum += (aligned[e][k] - mean[k]).squaredNorm();
     // n - 1: the mean was estimated from the same examples
-    const double spread = std::sqrt(sum / double(count[k] - 1));
+    const double population = options.shape_variation * mean[k].norm();
+    const double spread = std::sqrt(sum / double(count[k] - 1) + population * population);
     model.names.push_back(names[k]);
     model.mean.push_back(mean[k]);
     model.spread.push_back(std::max(options.min_spread, spread));
