@@ -35,6 +35,10 @@ int head_command(const std::vector<std::string>& raw, const std::string& command
                                   "against (default: the built-in model; off: no check and no face score)"},
       {"min-face-score", true, false, "below this face score (share of the model's landmarks found where a face has "
                                       "them) exit 3 'no head found' (default 0.5)"},
+      {"hypotheses", true, false, "on (default): also score the frame upside down and other nose-root places with the "
+                                  "face model and keep the most face-like; off: the first frame and profile only"},
+      {"model-predictions", true, false, "on (default): a landmark the detectors miss or misplace is put where the face "
+                                         "model predicts it (source face_model, confidence 0); off: reported missing"},
       {"force", false, false, "write the outputs even when the face score is below --min-face-score (exit 0, with a warning)"},
       {"quiet", false, false, "no progress and no summary"}};
   const Arguments args(raw, flags);
@@ -101,6 +105,13 @@ int head_command(const std::vector<std::string>& raw, const std::string& command
       throw Io_error(*model + ": " + e.what());
     }
   }
+  auto on_off = [&](const std::string& flag) {
+    const std::string value = args.get_or(flag, "on");
+    if(value != "on" && value != "off") throw Usage_error(command + ": --" + flag + " must be on or off");
+    return value == "on";
+  };
+  options.try_hypotheses = on_off("hypotheses");
+  options.face_check.predict_from_model = on_off("model-predictions");
   const double min_face_score = args.get_number("min-face-score", 0.5);
   if(!(min_face_score >= 0 && min_face_score <= 1)) throw Usage_error(command + ": --min-face-score must lie in [0, 1]");
 

@@ -58,7 +58,8 @@ std::string face_check_json(const Head_pipeline_result& r)
      << ", \"model_landmarks\": " << c.fit.n_model << ", \"detected\": " << c.fit.n_detected << ", \"inliers\": " << c.fit.n_inliers
      << ", \"rotation_degrees\": " << internal::json_number(c.fit.valid ? c.fit.transform.rotation_degrees() : NAN)
      << ", \"fitted_iod\": " << internal::json_number(c.fit.valid ? c.fit.transform.scale : NAN)
-     << ", \"frame_flipped\": " << (r.frame_flipped ? "true" : "false") << ", \"replaced\": " << names_json(c.replaced)
+     << ", \"frame_flipped\": " << (r.frame_flipped ? "true" : "false") << ", \"hypothesis\": \"" << internal::json_escape(r.hypothesis)
+     << "\", \"hypotheses_scored\": " << r.n_hypotheses << ", \"cost\": " << internal::json_number(c.fit.cost) << ", \"replaced\": " << names_json(c.replaced)
      << ", \"predicted\": " << names_json(c.predicted) << ", \"removed\": " << names_json(c.removed) << "}";
   return os.str();
 }
@@ -109,19 +110,12 @@ Head_pipeline_result run_head_pipeline(const Mesh& mesh, const Head_pipeline_opt
   std::vector<Eigen::Vector3d> positions(n);
   for(auto v : mesh.vertices()) positions[v.idx()] = internal::to_eigen(mesh.point(v));
   auto areas = work.add_property_map<Mesh::Vertex_index, std::int32_t>("v:hf_head_area", 0).first;
-  auto run_hypothesis = [&](Head_pipeline_result& r, const Head_frame& f) {
+  auto run_hypothesis = [&](Head_pipeline_result& r, const Head_frame& f, const Area_separation_options& separation) {
     auto t0 = Clock::now();
-    r.separation = separate_head_areas(work, f, result.nose_tip_vertex, selected, areas, options.separation);
+    r.separation = separate_head_areas(work, f, result.nose_tip_vertex, selected, areas, separation);
     r.area_of_vertex.resize(n);
     for(auto v : work.vertices()) r.area_of_vertex[v.idx()] = areas[v];
     r.timings.emplace_back("area_separation", seconds_since(t0));
-    // further pipeline steps: add one call per step here
-    if(options.find_features) {
-      Area_feature_step_result features = run_area_feature_step(mesh, r.area_of_vertex);
-      r.features = std::move(features.feature);
-      r.feature_evaluation = std::move(features.evaluation);
-      r.timings.insert(r.timings.end(), features.timings.begin(), features.timings.end());
-    }
     if(options.find_landmarks) {
       r.landmarks = find_head_landmarks(mesh, f, r.separation.profile, r.area_of_vertex, mean, result.evaluation,
                                         options.control_points, nullptr, r.timings);
@@ -144,26 +138,70 @@ Head_pipeline_result run_head_pipeline(const Mesh& mesh, const Head_pipeline_opt
     result.evaluation[v.idx()] = value;
     result.thresholded[v.idx()] = value >= result.areas.threshold;
   }
-  run_hypothesis(result, frame);
-  const bool compare_flipped = options.try_flipped_frame && result.frame.method == "auto" && options.find_landmarks &&
-                               !options.face_model.empty();
-  if(compare_flipped) {
-    Head_frame flipped = frame;
-    flipped.up = -frame.up;
-    flipped.right = -frame.right;
-    Head_pipeline_result other;
-    run_hypothesis(other, flipped);
-    if(other.face_check.face_score > result.face_check.face_score) {
-      result.separation = std::move(other.separation);
-      result.area_of_vertex = std::move(other.area_of_vertex);
-      result.features = std::move(other.features);
-      result.feature_evaluation = std::move(other.feature_evaluation);
-      result.landmarks = std::move(other.landmarks);
-      result.face_check = std::move(other.face_check);
-      result.frame.frame = flipped;
-      result.frame_flipped = true;
+  run_hypothesis(result, frame, options.separation);
+
+  if(options.try_hypotheses && options.find_landmarks && !options.face_model.empty()) {
+    struct Hypothesis {
+      bool flipped;
+      Area_separation_options separation;
+      std::string name;
+    };
+    std::vector<Hypothesis> hypotheses;
+    const bool estimated = result.frame.method == "auto";
+    for(const bool flipped : {false, true}) {
+      if(flipped && !estimated) continue;
+      const std::string turned = flipped ? "frame upside down, " : "";
+      if(flipped) hypotheses.push_back({true, options.separation, turned + "default nose root"});
+      for(const bool corner : {false, true})
+        for(const double reach : options.root_reaches) {
+          Area_separation_options s = options.separation;
+          s.root_reach = reach;
+          s.root_at_corner = corner;
+          hypotheses.push_back({flipped, s, turned + "nose root " + (corner ? "corner" : "valley") + " within " +
+                                                internal::json_number(reach) + " head sizes"});
+        }
     }
-    for(auto& [step, seconds] : other.timings) result.timings.emplace_back(step + "_flipped_frame", seconds);
+    const Head_frame estimated_frame = frame;  // `frame` refers to the result's, which a winner replaces
+    Head_frame flipped_frame = frame;
+    flipped_frame.up = -frame.up;
+    flipped_frame.right = -frame.right;
+    std::vector<std::pair<bool, std::size_t>> seen{{false, result.separation.profile.nose_root}};
+    for(const Hypothesis& h : hypotheses) {
+      Head_pipeline_result other;
+      const Head_frame& f = h.flipped ? flipped_frame : estimated_frame;
+      // the profile decides the rest: a root already tried gives the same landmarks
+      Area_separation_report probe;
+      {
+        std::vector<Eigen::Vector3d> canonical(n);
+        for(std::size_t i = 0; i < n; ++i) canonical[i] = f.to_canonical(positions[i]);
+        const double band = std::max(0.02 * f.scale, internal::mean_canonical_edge(mesh, canonical));
+        const Face_profile profile = find_face_profile(canonical, result.nose_tip_vertex, f.scale, band, h.separation.root_reach,
+                                                       h.separation.root_at_corner);
+        if(std::find(seen.begin(), seen.end(), std::make_pair(h.flipped, profile.nose_root)) != seen.end()) continue;
+        seen.emplace_back(h.flipped, profile.nose_root);
+      }
+      run_hypothesis(other, f, h.separation);
+      ++result.n_hypotheses;
+      for(auto& [step, seconds] : other.timings) result.timings.emplace_back(step + " (other hypotheses)", seconds);
+      if(other.face_check.fit.cost < result.face_check.fit.cost) {
+        result.separation = std::move(other.separation);
+        result.area_of_vertex = std::move(other.area_of_vertex);
+        result.landmarks = std::move(other.landmarks);
+        result.face_check = std::move(other.face_check);
+        result.frame.frame = f;
+        result.frame_flipped = h.flipped;
+        result.hypothesis = h.name;
+      }
+    }
+  }
+
+  // further pipeline steps: add one call per step here
+  if(options.find_features) {
+    start = Clock::now();
+    Area_feature_step_result features = run_area_feature_step(mesh, result.area_of_vertex);
+    result.features = std::move(features.feature);
+    result.feature_evaluation = std::move(features.evaluation);
+    result.timings.insert(result.timings.end(), features.timings.begin(), features.timings.end());
   }
   return result;
 }

@@ -26,9 +26,12 @@ struct Head_pipeline_options {
   /// the landmark constellation the detections are checked against (empty: no check, no face score).
   Face_shape_model face_model = default_face_shape_model();
   Face_model_check_options face_check;
-  /// with an estimated frame, also try it upside down (up and right negated) and keep the frame
-  /// whose landmarks fit the face model better.
-  bool try_flipped_frame = true;
+  /// with an estimated frame, also try it upside down (up and right negated); and try the nose
+  /// root within each of `root_reaches` head sizes above the tip, as the deepest valley and as the
+  /// corner of the profile. Of these hypotheses the one whose landmarks fit the face model best
+  /// (lowest `Face_shape_fit::cost`) is kept; the default frame and profile win ties.
+  bool try_hypotheses = true;
+  std::vector<double> root_reaches{0.45, 0.3, 0.2};
 };
 
 /// what `run_head_pipeline()` computed; `areas_of_vertex` and landmark vertices are mesh indices
@@ -48,6 +51,8 @@ struct Head_pipeline_result {
   Landmark_set landmarks;                    ///< vertex = mesh vertex index
   Face_model_check_report face_check;        ///< the face model's fit, face score and replacements
   bool frame_flipped = false;                ///< the estimated frame was turned upside down (more face-like)
+  std::string hypothesis = "default";        ///< the frame and nose-root hypothesis kept
+  std::size_t n_hypotheses = 1;              ///< hypotheses whose landmarks were scored
   std::vector<std::pair<std::string, double>> timings;  ///< step name, seconds
 };
 

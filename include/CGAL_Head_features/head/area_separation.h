@@ -62,6 +62,14 @@ struct Area_separation_options {
   /// ... and at most this many head sizes behind the nose tip (the outer eye corners of the
   /// sample heads lie 0.4-0.65 behind it, the cheeks and ears farther back).
   double face_depth = 0.7;
+  /// the nose root is looked for from the tip up to this many head sizes above it; 0: the
+  /// default, 0.65 (1.0 where that window has no valley). A head size is the RMS radius of the
+  /// whole mesh, so a bust's shoulders or a crown stretch it: a smaller reach is one hypothesis
+  /// of the nose's place among several (`run_head_pipeline()` lets the face model choose).
+  double root_reach = 0;
+  /// the nose root is the point deepest behind the profile's front hull in the window (the
+  /// corner of a straight nose-forehead line) rather than the deepest valley.
+  bool root_at_corner = false;
 };
 
 /// \ingroup HF_head
@@ -337,7 +345,7 @@ inline std::vector<std::size_t> members_at_least_mean(const std::vector<std::siz
 /// the midline vertex farthest out in the forward-down diagonal within half a nose length below
 /// and behind the pogonion, the most forward midline vertex 0.9 to 2.2 nose lengths below the nose base).
 inline Face_profile find_face_profile(const std::vector<Eigen::Vector3d>& canonical, std::size_t nose_tip,
-                                      double scale, double midline_band)
+                                      double scale, double midline_band, double root_reach = 0, bool root_at_corner = false)
 {
   Face_profile profile;
   if(nose_tip >= canonical.size()) {
@@ -356,9 +364,10 @@ inline Face_profile find_face_profile(const std::vector<Eigen::Vector3d>& canoni
   const Eigen::Vector3d& t = profile.tip;
 
   // a face-only scan may end at the brow, with the forehead's rise beyond 0.65: look farther then
-  for(const double reach : {0.65, 1.0}) {
+  const std::vector<double> reaches = root_reach > 0 ? std::vector<double>{root_reach} : std::vector<double>{0.65, 1.0};
+  for(const double reach : reaches) {
     const internal::Front_profile above_tip = internal::front_profile(canonical, midline, t.z(), t.z() + reach * scale, bin);
-    profile.nose_root = internal::deepest_valley(above_tip);
+    profile.nose_root = root_at_corner ? internal::deepest_behind_front_hull(above_tip, canonical) : internal::deepest_valley(above_tip);
     if(profile.nose_root == Face_profile::no_vertex) continue;
     profile.nose_root = internal::valley_bottom_vertex(above_tip, profile.nose_root, canonical, midline);
     break;
@@ -433,7 +442,8 @@ Area_separation_report separate_head_areas(const TriangleMesh& tm, const Head_fr
   Area_separation_report report;
   const double mean_edge = internal::mean_canonical_edge(tm, canonical);
   // a vertex in nearly every height bin, narrow next to the nose
-  report.profile = find_face_profile(canonical, nose_tip, frame.scale, std::max(0.02 * frame.scale, mean_edge));
+  report.profile = find_face_profile(canonical, nose_tip, frame.scale, std::max(0.02 * frame.scale, mean_edge), options.root_reach,
+                                     options.root_at_corner);
 
   auto component = get(CGAL::dynamic_vertex_property_t<std::int32_t>(), tm);
   report.n_components = label_vertex_regions(tm, selection, component);

@@ -241,6 +241,10 @@ struct Face_shape_fit {
   /// n_inliers / n_model: how much of a face the detections make. Missing landmarks count as
   /// not fitting, so a set that found only a nose scores low.
   double inlier_share = 0;
+  /// the truncated quadratic cost (MSAC, Torr and Zisserman 2000) of the fit: the sum over the
+  /// model's landmarks of min(r^2, t^2), with t the inlier threshold and a missing landmark
+  /// charged t^2; lower is more face-like, infinite without a valid fit.
+  double cost = std::numeric_limits<double>::infinity();
 
   Eigen::Vector3d predicted(const Face_shape_model& model, std::size_t i) const { return transform(model.mean[i]); }
 };
@@ -323,6 +327,9 @@ inline Face_shape_fit fit_face_shape_model(const Face_shape_model& model, const 
     fit.n_inliers += fit.inlier[index[j]];
   }
   fit.inlier_share = double(fit.n_inliers) / double(n);
+  const double t2 = options.inlier_threshold * options.inlier_threshold;
+  fit.cost = 0;
+  for(double res : fit.standardized_residual) fit.cost += std::isnan(res) ? t2 : std::min(res * res, t2);
   return fit;
 }
 
