@@ -172,9 +172,8 @@ int run_landmarks(const std::vector<std::string>& raw)
   for(auto v : mesh.vertices())
     if(curvatures[v].is_valid()) mean[v.idx()] = curvatures[v].mean, evaluation[v.idx()] = std::abs(curvatures[v].mean);
   mesh.remove_property_map(curvatures);
-  std::vector<std::pair<std::string, double>> timings;
-  Landmark_set landmarks = find_head_landmarks(mesh, steps.frame.frame, steps.profile, steps.area_of_vertex, mean, evaluation,
-                                               Control_point_options{}, from_features ? &feature : nullptr, timings);
+  Landmark_set landmarks = find_all_control_points(mesh, steps.frame.frame, steps.profile, steps.area_of_vertex, mean, evaluation,
+                                                   Control_point_options{}, from_features ? &feature : nullptr);
   for(auto& l : landmarks.landmarks) l.vertex = file_vertex_of(read, l.vertex);
 
   progress.step("writing");

@@ -6,7 +6,6 @@
 #include "head_features_step.h"
 #include "mesh_render.h"
 
-#include <CGAL_Head_features/curvature/meyer_curvatures.h>
 #include <CGAL_Head_features/io/scalar_export.h>
 
 #include <algorithm>
@@ -73,166 +72,21 @@ render::Rgb area_colour(int area)
 
 Head_pipeline_result run_head_pipeline(const Mesh& mesh, const Head_pipeline_options& options)
 {
+  if(mesh.number_of_vertices() != mesh.num_vertices())
+    throw Invalid_input("run_head_pipeline: the mesh has removed vertices (collect garbage first)");
   Head_pipeline_result result;
-  const std::size_t n = mesh.number_of_vertices();
-  if(n != mesh.num_vertices()) throw Invalid_input("run_head_pipeline: the mesh has removed vertices (collect garbage first)");
-
-  auto start = Clock::now();
-  result.frame = estimate_head_frame(mesh, options.frame);
-  result.timings.emplace_back("frame", seconds_since(start));
+  static_cast<Facial_landmark_result&>(result) = detect_facial_landmarks(mesh, options);
   if(!result.frame.found) return result;
-  const Head_frame& frame = result.frame.frame;
-  if(result.frame.method == "auto") {
-    result.nose_tip_vertex = result.frame.nose_tip_vertex;
-  } else {
-    // a stated frame has no symmetry fit: the seed's rule, the most forward vertex
-    double best = -std::numeric_limits<double>::infinity();
-    for(auto v : mesh.vertices())
-      if(const double y = frame.to_canonical(internal::to_eigen(mesh.point(v))).y(); y > best) best = y, result.nose_tip_vertex = v.idx();
-  }
-
-  start = Clock::now();
-  Mesh work = mesh;  // the estimator's property maps must not show up in the caller's mesh
-  auto curvatures = work.add_property_map<Mesh::Vertex_index, Estimate>("v:hf_head_curvature").first;
-  compute_meyer_curvatures(work, curvatures);
-  result.timings.emplace_back("curvature", seconds_since(start));
-
-  start = Clock::now();
-  auto selected = work.add_property_map<Mesh::Vertex_index, std::uint8_t>("v:hf_head_selected", 0).first;
-  result.areas = detect_important_areas(work, curvatures, frame.scale, selected, options.areas);
-  result.timings.emplace_back("important_areas", seconds_since(start));
-
-  // everything after the important areas depends on the frame: run it for each frame hypothesis
-  // and keep the one whose landmarks the face model finds most face-like
-  std::vector<double> mean(n, std::numeric_limits<double>::quiet_NaN());
-  for(auto v : work.vertices())
-    if(curvatures[v].is_valid()) mean[v.idx()] = curvatures[v].mean;
-  std::vector<Eigen::Vector3d> positions(n);
-  for(auto v : mesh.vertices()) positions[v.idx()] = internal::to_eigen(mesh.point(v));
-  auto areas = work.add_property_map<Mesh::Vertex_index, std::int32_t>("v:hf_head_area", 0).first;
-  auto run_hypothesis = [&](Head_pipeline_result& r, const Head_frame& f, const Area_separation_options& separation) {
-    auto t0 = Clock::now();
-    r.separation = separate_head_areas(work, f, result.nose_tip_vertex, selected, areas, separation);
-    r.area_of_vertex.resize(n);
-    for(auto v : work.vertices()) r.area_of_vertex[v.idx()] = areas[v];
-    r.timings.emplace_back("area_separation", seconds_since(t0));
-    if(options.find_landmarks) {
-      r.landmarks = find_head_landmarks(mesh, f, r.separation.profile, r.area_of_vertex, mean, result.evaluation,
-                                        options.control_points, nullptr, r.timings);
-      if(!options.face_model.empty()) {
-        t0 = Clock::now();
-        r.face_check = check_landmarks_with_face_model(
-            options.face_model, r.landmarks, positions, [&](const Eigen::Vector3d& p) { return f.to_canonical(p); },
-            [&](const Eigen::Vector3d& c) { return f.from_canonical(c); }, options.face_check);
-        r.timings.emplace_back("face_model", seconds_since(t0));
-      }
-    }
-  };
-
-  result.selected.resize(n);
-  result.evaluation.assign(n, std::numeric_limits<double>::quiet_NaN());
-  result.thresholded.assign(n, 0);
-  for(auto v : work.vertices()) {
-    result.selected[v.idx()] = selected[v];
-    const double value = quantity_value(curvatures[v], options.areas.quantity);
-    result.evaluation[v.idx()] = value;
-    result.thresholded[v.idx()] = value >= result.areas.threshold;
-  }
-  run_hypothesis(result, frame, options.separation);
-
-  if(options.try_hypotheses && options.find_landmarks && !options.face_model.empty()) {
-    struct Hypothesis {
-      bool flipped;
-      Area_separation_options separation;
-      std::string name;
-    };
-    std::vector<Hypothesis> hypotheses;
-    const bool estimated = result.frame.method == "auto";
-    for(const bool flipped : {false, true}) {
-      if(flipped && !estimated) continue;
-      const std::string turned = flipped ? "frame upside down, " : "";
-      if(flipped) hypotheses.push_back({true, options.separation, turned + "default nose root"});
-      for(const bool corner : {false, true})
-        for(const double reach : options.root_reaches) {
-          Area_separation_options s = options.separation;
-          s.root_reach = reach;
-          s.root_at_corner = corner;
-          hypotheses.push_back({flipped, s, turned + "nose root " + (corner ? "corner" : "valley") + " within " +
-                                                internal::json_number(reach) + " head sizes"});
-        }
-    }
-    const Head_frame estimated_frame = frame;  // `frame` refers to the result's, which a winner replaces
-    Head_frame flipped_frame = frame;
-    flipped_frame.up = -frame.up;
-    flipped_frame.right = -frame.right;
-    std::vector<std::pair<bool, std::size_t>> seen{{false, result.separation.profile.nose_root}};
-    for(const Hypothesis& h : hypotheses) {
-      Head_pipeline_result other;
-      const Head_frame& f = h.flipped ? flipped_frame : estimated_frame;
-      // the profile decides the rest: a root already tried gives the same landmarks
-      Area_separation_report probe;
-      {
-        std::vector<Eigen::Vector3d> canonical(n);
-        for(std::size_t i = 0; i < n; ++i) canonical[i] = f.to_canonical(positions[i]);
-        const double band = std::max(0.02 * f.scale, internal::mean_canonical_edge(mesh, canonical));
-        const Face_profile profile = find_face_profile(canonical, result.nose_tip_vertex, f.scale, band, h.separation.root_reach,
-                                                       h.separation.root_at_corner);
-        if(std::find(seen.begin(), seen.end(), std::make_pair(h.flipped, profile.nose_root)) != seen.end()) continue;
-        seen.emplace_back(h.flipped, profile.nose_root);
-      }
-      run_hypothesis(other, f, h.separation);
-      ++result.n_hypotheses;
-      for(auto& [step, seconds] : other.timings) result.timings.emplace_back(step + " (other hypotheses)", seconds);
-      if(other.face_check.fit.cost < result.face_check.fit.cost) {
-        result.separation = std::move(other.separation);
-        result.area_of_vertex = std::move(other.area_of_vertex);
-        result.landmarks = std::move(other.landmarks);
-        result.face_check = std::move(other.face_check);
-        result.frame.frame = f;
-        result.frame_flipped = h.flipped;
-        result.hypothesis = h.name;
-      }
-    }
-  }
-
+  result.thresholded.resize(result.evaluation.size());
+  for(std::size_t i = 0; i < result.evaluation.size(); ++i) result.thresholded[i] = result.evaluation[i] >= result.areas.threshold;
   // further pipeline steps: add one call per step here
   if(options.find_features) {
-    start = Clock::now();
     Area_feature_step_result features = run_area_feature_step(mesh, result.area_of_vertex);
     result.features = std::move(features.feature);
     result.feature_evaluation = std::move(features.evaluation);
     result.timings.insert(result.timings.end(), features.timings.begin(), features.timings.end());
   }
   return result;
-}
-
-Landmark_set find_head_landmarks(const Mesh& mesh, const Head_frame& frame, const Face_profile& profile,
-                                 const std::vector<std::int32_t>& area_of_vertex, const std::vector<double>& mean_curvature,
-                                 const std::vector<double>& evaluation, const Control_point_options& options,
-                                 const std::vector<std::uint8_t>* feature_mask,
-                                 std::vector<std::pair<std::string, double>>& timings)
-{
-  auto start = Clock::now();
-  Landmark_set landmarks;
-  if(feature_mask) {
-    // the 0/1 indicator's average over an area is its feature share, so "at least the area's
-    // average" picks exactly the area's masked vertices (the whole area when none is masked)
-    Control_point_options masked = options;
-    masked.feature_factor = 1;
-    landmarks = find_control_points(mesh, frame, profile, area_of_vertex,
-                                    std::vector<double>(feature_mask->begin(), feature_mask->end()), mean_curvature, masked);
-  } else {
-    std::vector<double> abs_mean(mean_curvature.size());
-    std::transform(mean_curvature.begin(), mean_curvature.end(), abs_mean.begin(), [](double h) { return std::abs(h); });
-    landmarks = find_control_points(mesh, frame, profile, area_of_vertex, abs_mean, mean_curvature, options);
-  }
-  timings.emplace_back("control_points", seconds_since(start));
-  start = Clock::now();
-  Secondary_control_point_options secondary;
-  secondary.ear_shape = options.ear_shape;
-  find_secondary_control_points(mesh, frame, profile, area_of_vertex, evaluation, landmarks, secondary);
-  timings.emplace_back("secondary_control_points", seconds_since(start));
-  return landmarks;
 }
 
 std::int64_t file_vertex_of(const Read_report& read, std::int64_t v)

@@ -9,6 +9,7 @@
 #include <CGAL_Head_features/head/control_points.h>
 #include <CGAL_Head_features/head/default_face_shape_model.h>
 #include <CGAL_Head_features/head/face_shape_model.h>
+#include <CGAL_Head_features/head/facial_landmarks.h>
 #include <CGAL_Head_features/head/head_frame.h>
 #include <CGAL_Head_features/head/important_areas.h>
 #include <CGAL_Head_features/head/landmark_scoring.h>

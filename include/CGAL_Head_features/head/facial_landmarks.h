@@ -1,0 +1,248 @@
+// Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_HEAD_FEATURES_FACIAL_LANDMARKS_H
+#define CGAL_HEAD_FEATURES_FACIAL_LANDMARKS_H
+
+// The whole landmark method in one call: head frame, Meyer curvature, important areas (seed 000
+// §3.3), their separation, control points (§3.4), and the choice among frame and nose-root
+// hypotheses by the face shape model (face_shape_model.h).
+
+#include <CGAL_Head_features/curvature/meyer_curvatures.h>
+#include <CGAL_Head_features/head/area_separation.h>
+#include <CGAL_Head_features/head/control_points.h>
+#include <CGAL_Head_features/head/default_face_shape_model.h>
+#include <CGAL_Head_features/head/face_shape_model.h>
+#include <CGAL_Head_features/head/head_frame.h>
+#include <CGAL_Head_features/head/important_areas.h>
+#include <CGAL_Head_features/head/secondary_control_points.h>
+#include <CGAL_Head_features/selection/vertex_evaluation.h>
+
+#include <CGAL/boost/graph/properties.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL_Head_features {
+
+/// \ingroup HF_head
+/// options of `detect_facial_landmarks()`.
+struct Facial_landmark_options {
+  Head_frame_options frame;          ///< `frame.up` / `frame.forward` set: the frame is taken as given
+  Important_area_options areas;      ///< `Area_mode::automatic` by default
+  Area_separation_options separation;
+  Control_point_options control_points;
+  /// false: stop after the areas and their separation (no control points, no face model).
+  bool find_landmarks = true;
+  /// the landmark constellation the detections are checked against (empty: no check, no face score).
+  Face_shape_model face_model = default_face_shape_model();
+  Face_model_check_options face_check;
+  /// besides the first frame and profile, also score the estimated frame upside down (up and
+  /// right negated) and the nose root within each of `root_reaches` head sizes above the tip, as
+  /// the profile's deepest valley and as its corner; the hypothesis whose landmarks fit the face
+  /// model best (lowest `Face_shape_fit::cost`) is kept, the first wins ties.
+  bool try_hypotheses = true;
+  std::vector<double> root_reaches{0.45, 0.3, 0.2};
+};
+
+/// \ingroup HF_head
+/// what `detect_facial_landmarks()` found. Per-vertex vectors are indexed by the mesh's vertex
+/// index (`get(CGAL::vertex_index, tm)`), and so are the landmarks' `vertex` fields.
+struct Facial_landmark_result {
+  Head_frame_estimate frame;  ///< the frame of the kept hypothesis; `frame.found` false: no head
+  std::size_t nose_tip_vertex = Face_profile::no_vertex;
+  Important_area_report areas;
+  Area_separation_report separation;
+  std::vector<std::int32_t> area_of_vertex;  ///< `Head_area` per vertex
+  std::vector<double> evaluation;            ///< the important-area evaluation per vertex (NaN where unknown)
+  std::vector<std::uint8_t> selected;        ///< the important-area selection per vertex
+  std::vector<double> mean_curvature;        ///< Meyer's signed H per vertex (NaN where unknown)
+  Landmark_set landmarks;
+  Face_model_check_report face_check;        ///< the face model's fit and face score for `landmarks`
+  bool frame_flipped = false;                ///< the estimated frame was turned upside down
+  std::string hypothesis = "default";        ///< the frame and nose-root hypothesis kept
+  std::size_t n_hypotheses = 1;              ///< hypotheses whose landmarks were scored
+  std::vector<std::pair<std::string, double>> timings;  ///< step name, seconds
+};
+
+/// \ingroup HF_head
+/// finds the control points as `find_control_points()` and then the secondary ones
+/// (`find_secondary_control_points()`) of a head whose frame, profile and areas are known;
+/// `mean_curvature` is the signed H per vertex index (NaN where unknown), whose magnitude picks
+/// each area's feature vertices (those at least the area's mean), unless `feature_mask` (0/1 per
+/// vertex) is given: then an area's feature vertices are its masked ones. `evaluation` guides the
+/// lid and lip lines.
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Landmark_set find_all_control_points(const TriangleMesh& tm, const Head_frame& frame, const Face_profile& profile,
+                                     const std::vector<std::int32_t>& area_of_vertex, const std::vector<double>& mean_curvature,
+                                     const std::vector<double>& evaluation, const Control_point_options& options,
+                                     const std::vector<std::uint8_t>* feature_mask = nullptr,
+                                     const NamedParameters& np = CGAL::parameters::default_values())
+{
+  Landmark_set landmarks;
+  if(feature_mask) {
+    // the 0/1 indicator's average over an area is its feature share, so "at least the area's
+    // average" picks exactly the area's masked vertices (the whole area when none is masked)
+    Control_point_options masked = options;
+    masked.feature_factor = 1;
+    landmarks = find_control_points(tm, frame, profile, area_of_vertex,
+                                    std::vector<double>(feature_mask->begin(), feature_mask->end()), mean_curvature, masked, np);
+  } else {
+    std::vector<double> abs_mean(mean_curvature.size());
+    std::transform(mean_curvature.begin(), mean_curvature.end(), abs_mean.begin(), [](double h) { return std::abs(h); });
+    landmarks = find_control_points(tm, frame, profile, area_of_vertex, abs_mean, mean_curvature, options, np);
+  }
+  Secondary_control_point_options secondary;
+  secondary.ear_shape = options.ear_shape;
+  find_secondary_control_points(tm, frame, profile, area_of_vertex, evaluation, landmarks, secondary, np);
+  return landmarks;
+}
+
+/// \ingroup HF_head
+/// detects the facial landmarks of a head mesh in any orientation and unit.
+///
+/// Steps: the head frame (`estimate_head_frame()`, or the stated axes), Meyer's curvature
+/// (`compute_meyer_curvatures()`), the important areas (`detect_important_areas()`), and then,
+/// for each hypothesis of the frame and of the nose root's place, the areas' separation
+/// (`separate_head_areas()`), the control points (`find_all_control_points()`) and their check
+/// against the face shape model (`check_landmarks_with_face_model()`): a detection outside the
+/// spread the model allows is replaced by the model's prediction or reported missing, and the
+/// hypothesis with the most face-like constellation is kept. `result.face_check.face_score` (the
+/// share of the model's landmarks found where a face has them) tells a head from a body, a
+/// sphere or a terrain: `doc/head_pipeline.md` gives the measured scores.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex index
+/// \param np `vertex_point_map` (default: the mesh's points)
+/// \returns `result.frame.found` false (with `frame.reason`) when no head frame was found
+/// \throws Invalid_input when `tm` is not a triangle mesh, or for invalid options
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Facial_landmark_result detect_facial_landmarks(const TriangleMesh& tm, const Facial_landmark_options& options = {},
+                                               const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using Clock = std::chrono::steady_clock;
+  auto seconds_since = [](Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  using Geometry = internal::Mesh_geometry<TriangleMesh, NamedParameters>;
+  using GT = typename CGAL::GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  const auto vpm = Geometry::vertex_point_map(tm, np);
+  const auto index = get(CGAL::vertex_index, tm);
+  const std::size_t n = num_vertices(tm);
+  if(!CGAL::is_triangle_mesh(tm)) throw Invalid_input("detect_facial_landmarks: the mesh is not a triangle mesh");
+
+  Facial_landmark_result result;
+  auto start = Clock::now();
+  result.frame = estimate_head_frame(tm, options.frame, np);
+  result.timings.emplace_back("frame", seconds_since(start));
+  if(!result.frame.found) return result;
+  const Head_frame estimated_frame = result.frame.frame;
+  std::vector<Eigen::Vector3d> positions(n);
+  for(auto v : vertices(tm)) positions[get(index, v)] = internal::to_eigen(get(vpm, v));
+  if(result.frame.method == "auto") {
+    result.nose_tip_vertex = result.frame.nose_tip_vertex;
+  } else {
+    // a stated frame has no symmetry fit: the seed's rule, the most forward vertex
+    double best = -std::numeric_limits<double>::infinity();
+    for(std::size_t i = 0; i < n; ++i)
+      if(const double y = estimated_frame.to_canonical(positions[i]).y(); y > best) best = y, result.nose_tip_vertex = i;
+  }
+
+  start = Clock::now();
+  auto curvatures = get(CGAL::dynamic_vertex_property_t<Curvature_estimate<GT>>(), tm);
+  compute_meyer_curvatures(tm, curvatures, Meyer_options{}, np);
+  result.timings.emplace_back("curvature", seconds_since(start));
+
+  start = Clock::now();
+  auto selected = get(CGAL::dynamic_vertex_property_t<std::uint8_t>(), tm);
+  for(auto v : vertices(tm)) put(selected, v, std::uint8_t(0));
+  result.areas = detect_important_areas(tm, curvatures, estimated_frame.scale, selected, options.areas, np);
+  result.timings.emplace_back("important_areas", seconds_since(start));
+
+  result.selected.resize(n);
+  result.evaluation.assign(n, std::numeric_limits<double>::quiet_NaN());
+  result.mean_curvature.assign(n, std::numeric_limits<double>::quiet_NaN());
+  for(auto v : vertices(tm)) {
+    const std::size_t i = get(index, v);
+    const Curvature_estimate<GT> e = get(curvatures, v);
+    result.selected[i] = get(selected, v);
+    result.evaluation[i] = quantity_value(e, options.areas.quantity);
+    if(e.is_valid()) result.mean_curvature[i] = CGAL::to_double(e.mean);
+  }
+
+  // everything after the important areas depends on the frame and on the nose root's place
+  auto areas = get(CGAL::dynamic_vertex_property_t<std::int32_t>(), tm);
+  auto run_hypothesis = [&](Facial_landmark_result& r, const Head_frame& f, const Area_separation_options& separation) {
+    auto t0 = Clock::now();
+    r.separation = separate_head_areas(tm, f, result.nose_tip_vertex, selected, areas, separation, np);
+    r.area_of_vertex.resize(n);
+    for(auto v : vertices(tm)) r.area_of_vertex[get(index, v)] = get(areas, v);
+    r.timings.emplace_back("area_separation", seconds_since(t0));
+    if(!options.find_landmarks) return;
+    t0 = Clock::now();
+    r.landmarks = find_all_control_points(tm, f, r.separation.profile, r.area_of_vertex, result.mean_curvature, result.evaluation,
+                                          options.control_points, nullptr, np);
+    r.timings.emplace_back("control_points", seconds_since(t0));
+    if(options.face_model.empty()) return;
+    t0 = Clock::now();
+    r.face_check = check_landmarks_with_face_model(
+        options.face_model, r.landmarks, positions, [&](const Eigen::Vector3d& p) { return f.to_canonical(p); },
+        [&](const Eigen::Vector3d& c) { return f.from_canonical(c); }, options.face_check);
+    r.timings.emplace_back("face_model", seconds_since(t0));
+  };
+  run_hypothesis(result, estimated_frame, options.separation);
+  if(!options.try_hypotheses || !options.find_landmarks || options.face_model.empty()) return result;
+
+  struct Hypothesis {
+    bool flipped;
+    Area_separation_options separation;
+    std::string name;
+  };
+  std::vector<Hypothesis> hypotheses;
+  for(const bool flipped : {false, true}) {
+    if(flipped && result.frame.method != "auto") continue;
+    const std::string turned = flipped ? "frame upside down, " : "";
+    if(flipped) hypotheses.push_back({true, options.separation, turned + "default nose root"});
+    for(const bool corner : {false, true})
+      for(const double reach : options.root_reaches) {
+        Area_separation_options s = options.separation;
+        s.root_reach = reach;
+        s.root_at_corner = corner;
+        hypotheses.push_back({flipped, s, turned + "nose root " + (corner ? "corner" : "valley") + " within " +
+                                              internal::json_number(reach) + " head sizes"});
+      }
+  }
+  Head_frame flipped_frame = estimated_frame;
+  flipped_frame.up = -estimated_frame.up;
+  flipped_frame.right = -estimated_frame.right;
+  const double mean_edge = internal::mean_canonical_edge(tm, positions);  // a length: the same in any frame
+  std::vector<std::pair<bool, std::size_t>> tried{{false, result.separation.profile.nose_root}};
+  std::vector<Eigen::Vector3d> canonical(n);
+  for(const Hypothesis& h : hypotheses) {
+    const Head_frame& f = h.flipped ? flipped_frame : estimated_frame;
+    // the profile decides the rest: a nose root already tried gives the same landmarks
+    for(std::size_t i = 0; i < n; ++i) canonical[i] = f.to_canonical(positions[i]);
+    const Face_profile profile = find_face_profile(canonical, result.nose_tip_vertex, f.scale, std::max(0.02 * f.scale, mean_edge),
+                                                   h.separation.root_reach, h.separation.root_at_corner);
+    if(std::find(tried.begin(), tried.end(), std::make_pair(h.flipped, profile.nose_root)) != tried.end()) continue;
+    tried.emplace_back(h.flipped, profile.nose_root);
+    Facial_landmark_result other;
+    run_hypothesis(other, f, h.separation);
+    ++result.n_hypotheses;
+    for(auto& [step, seconds] : other.timings) result.timings.emplace_back(step + " (other hypotheses)", seconds);
+    if(other.face_check.fit.cost < result.face_check.fit.cost) {
+      result.separation = std::move(other.separation);
+      result.area_of_vertex = std::move(other.area_of_vertex);
+      result.landmarks = std::move(other.landmarks);
+      result.face_check = std::move(other.face_check);
+      result.frame.frame = f;
+      result.frame_flipped = h.flipped;
+      result.hypothesis = h.name;
+    }
+  }
+  return result;
+}
+
+} // namespace CGAL_Head_features
+
+#endif // CGAL_HEAD_FEATURES_FACIAL_LANDMARKS_H
