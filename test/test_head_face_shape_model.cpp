@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -100,6 +101,27 @@ TEST(FaceShapeModel, FitRecoversSimilarityAndFlagsOutliers)
   EXPECT_EQ(fit.n_inliers, model.names.size() - n_thrown);
 }
 
+TEST(FaceShapeModel, EachAnatomicalUnitWeighsOnce)
+{
+  EXPECT_EQ(HF::anatomical_unit_of("right_eye_upper_lid_outer"), "right_eye");
+  EXPECT_EQ(HF::anatomical_unit_of("left_nostril"), "nose");
+  EXPECT_EQ(HF::anatomical_unit_of("upper_lip_top_mid"), "mouth");
+  EXPECT_EQ(HF::anatomical_unit_of("left_mouth_corner"), "mouth");
+  EXPECT_EQ(HF::anatomical_unit_of("chin"), "chin");
+  const HF::Face_shape_model& model = HF::default_face_shape_model();
+  std::map<std::string, double> per_unit;
+  for(std::size_t i = 0; i < model.names.size(); ++i) per_unit[HF::anatomical_unit_of(model.names[i])] += model.weight[i];
+  for(const auto& [unit, w] : per_unit) EXPECT_NEAR(w, 1.0, 1e-12) << unit;
+  // an eye's six points thrown together weigh as much as the chin alone
+  const HF::Similarity_3 s = some_similarity(5, 3);
+  HF::Landmark_set detected = transformed(model, s);
+  for(auto& l : detected.landmarks)
+    if(HF::anatomical_unit_of(l.name) == "right_eye") l.position += Eigen::Vector3d(0, 0, 5);
+  const HF::Face_shape_fit fit = HF::fit_face_shape_model(model, detected);
+  ASSERT_TRUE(fit.valid);
+  EXPECT_NEAR(fit.inlier_share, 6.0 / 7.0, 1e-9);
+}
+
 TEST(FaceShapeModel, RejectsFramesTurnedBeyondTheLimit)
 {
   const HF::Face_shape_model& model = HF::default_face_shape_model();
@@ -153,7 +175,15 @@ TEST(FaceShapeModel, CheckReplacesOutliersOnTheSurfaceAndRemovesThoseOffIt)
   EXPECT_NEAR(find("right_eye_outer")->confidence, 1.0, 1e-9);
   ASSERT_EQ(landmarks.missing.size(), 1u);
   EXPECT_EQ(landmarks.missing[0].name, "nose_tip");
-  EXPECT_NEAR(report.face_score, double(model.names.size() - 3) / double(model.names.size()), 1e-12);
+  // the score weighs each anatomical unit once: the chin is a unit of its own, the nose tip one of
+  // the nose's five points, the mouth corner one of the mouth's four
+  double total = 0, lost = 0;
+  for(std::size_t i = 0; i < model.names.size(); ++i) {
+    total += model.weight[i];
+    if(model.names[i] == "chin" || model.names[i] == "nose_tip" || model.names[i] == "left_mouth_corner") lost += model.weight[i];
+  }
+  EXPECT_NEAR(total, 7.0, 1e-12);  // two eyes, nose, mouth, chin, two ears
+  EXPECT_NEAR(report.face_score, (total - lost) / total, 1e-12);
 }
 
 TEST(FaceShapeModel, JsonRoundTrip)

@@ -41,6 +41,7 @@ inline const Face_shape_model& default_face_shape_model()
       m.mean.emplace_back(r.mean[0], r.mean[1], r.mean[2]);
       m.spread.push_back(r.spread);
     }
+    assign_unit_weights(m);
     return m;
   }();
   return model;

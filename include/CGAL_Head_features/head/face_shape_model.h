@@ -21,6 +21,7 @@
 #include <ostream>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,10 @@ struct Face_shape_model {
   /// the examples' scatter about the mean combined with the population's (see
   /// `Face_shape_model_options`).
   std::vector<double> spread;
+  /// per landmark, its share of its anatomical unit (`anatomical_unit_of()`): 1 / the number of
+  /// the model's landmarks in the unit, so that each unit counts once in the fit and the score
+  /// however many points describe it (an eye's six points come from one fissure).
+  std::vector<double> weight;
   std::size_t n_examples = 0;
 
   /// the index of `name`, or -1.
@@ -49,6 +54,36 @@ struct Face_shape_model {
   }
   bool empty() const { return names.empty(); }
 };
+
+/// \ingroup HF_head
+/// the anatomical unit a landmark name belongs to (doc/landmarks.md): "right_eye", "left_eye"
+/// (corners and lids), "nose" (tip, root, bridge, nostrils, columella, subnasale), "mouth"
+/// (corners and lip points), "chin", "right_ear", "left_ear", else the name itself.
+inline std::string anatomical_unit_of(const std::string& name)
+{
+  auto starts = [&](const char* prefix) { return name.rfind(prefix, 0) == 0; };
+  auto has = [&](const char* part) { return name.find(part) != std::string::npos; };
+  if(starts("right_eye")) return "right_eye";
+  if(starts("left_eye")) return "left_eye";
+  if(starts("right_ear")) return "right_ear";
+  if(starts("left_ear")) return "left_ear";
+  if(starts("nose") || has("nostril") || name == "columella" || name == "subnasale") return "nose";
+  if(has("mouth") || has("lip")) return "mouth";
+  return name;
+}
+
+/// \ingroup HF_head
+/// sets `model.weight` from the landmarks' anatomical units.
+inline void assign_unit_weights(Face_shape_model& model)
+{
+  model.weight.assign(model.names.size(), 1.0);
+  for(std::size_t i = 0; i < model.names.size(); ++i) {
+    const std::string unit = anatomical_unit_of(model.names[i]);
+    const auto members = std::count_if(model.names.begin(), model.names.end(),
+                                       [&](const std::string& other) { return anatomical_unit_of(other) == unit; });
+    model.weight[i] = 1.0 / double(members);
+  }
+}
 
 /// \ingroup HF_head
 /// options of `build_face_shape_model()`.
@@ -213,6 +248,7 @@ inline Face_shape_model build_face_shape_model(const std::vector<Landmark_set>& 
     model.mean.push_back(mean[k]);
     model.spread.push_back(std::max(options.min_spread, spread));
   }
+  assign_unit_weights(model);
   return model;
 }
 
@@ -238,22 +274,24 @@ struct Face_shape_fit {
   std::vector<double> standardized_residual;
   std::vector<char> inlier;
   std::size_t n_model = 0, n_detected = 0, n_inliers = 0;
-  /// n_inliers / n_model: how much of a face the detections make. Missing landmarks count as
-  /// not fitting, so a set that found only a nose scores low.
+  /// the inliers' share of the model's weight (each anatomical unit weighs 1): how much of a face
+  /// the detections make. Missing landmarks count as not fitting, so a set that found only a
+  /// nose scores low.
   double inlier_share = 0;
-  /// the truncated quadratic cost (MSAC, Torr and Zisserman 2000) of the fit: the sum over the
-  /// model's landmarks of min(r^2, t^2), with t the inlier threshold and a missing landmark
-  /// charged t^2; lower is more face-like, infinite without a valid fit.
+  /// the truncated quadratic cost (MSAC, Torr and Zisserman 2000) of the fit: the weighted sum
+  /// over the model's landmarks of min(r^2, t^2), with t the inlier threshold and a missing
+  /// landmark charged t^2; lower is more face-like, infinite without a valid fit.
   double cost = std::numeric_limits<double>::infinity();
 
   Eigen::Vector3d predicted(const Face_shape_model& model, std::size_t i) const { return transform(model.mean[i]); }
 };
 
 /// \ingroup HF_head
-/// fits `model` to `detected` (canonical head coordinates of one head): least median of the
-/// standardized residuals over all similarity transforms through three detected landmarks whose
-/// rotation stays within `max_rotation_degrees`, then a weighted refit (weights 1 / spread^2) on
-/// the inliers until they no longer change. Landmarks of `detected` the model does not know are
+/// fits `model` to `detected` (canonical head coordinates of one head): least weighted median of
+/// the standardized residuals (each landmark weighing `model.weight`, so each anatomical unit
+/// weighs the same) over all similarity transforms through three detected landmarks whose
+/// rotation stays within `max_rotation_degrees`, then a weighted refit (weights
+/// `model.weight` / spread^2) on the inliers until they no longer change. Landmarks of `detected` the model does not know are
 /// ignored. Invalid (with `valid` false) when fewer than three model landmarks were detected or
 /// no triple gives an admissible transform.
 inline Face_shape_fit fit_face_shape_model(const Face_shape_model& model, const Landmark_set& detected,
@@ -266,13 +304,15 @@ inline Face_shape_fit fit_face_shape_model(const Face_shape_model& model, const 
   fit.inlier.assign(n, 0);
   std::vector<std::size_t> index;  // model index of each detected model landmark
   std::vector<Eigen::Vector3d> from, to;
-  std::vector<double> spread;
+  std::vector<double> spread, weight;
+  const auto weight_of = [&](std::size_t i) { return model.weight.size() == n ? model.weight[i] : 1.0; };
   for(std::size_t i = 0; i < n; ++i)
     if(const Landmark* l = detected.find(model.names[i]); l && l->position.allFinite()) {
       index.push_back(i);
       from.push_back(model.mean[i]);
       to.push_back(l->position);
       spread.push_back(model.spread[i]);
+      weight.push_back(weight_of(i));
     }
   const std::size_t m = index.size();
   fit.n_detected = m;
@@ -282,11 +322,20 @@ inline Face_shape_fit fit_face_shape_model(const Face_shape_model& model, const 
     r.resize(m);
     for(std::size_t j = 0; j < m; ++j) r[j] = (s(from[j]) - to[j]).norm() / (s.scale * spread[j]);
   };
-  // the h-th smallest residual, h = half the detections rounded up (the LMedS criterion)
-  const std::size_t h = (m + 1) / 2;
+  // the weighted median residual: the smallest r with half the detections' weight at or below it
+  const double half_weight = 0.5 * std::accumulate(weight.begin(), weight.end(), 0.0);
+  std::vector<std::size_t> order(m);
+  auto weighted_median = [&](const std::vector<double>& res) {
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return res[x] < res[y]; });
+    double sum = 0;
+    for(std::size_t j : order)
+      if((sum += weight[j]) >= half_weight) return res[j];
+    return res[order.back()];
+  };
   double best_median = std::numeric_limits<double>::infinity();
   Similarity_3 best;
-  std::vector<double> r, sorted;
+  std::vector<double> r;
   const std::vector<double> unit(3, 1.0);
   for(std::size_t a = 0; a < m; ++a)
     for(std::size_t b = a + 1; b < m; ++b)
@@ -295,9 +344,7 @@ inline Face_shape_fit fit_face_shape_model(const Face_shape_model& model, const 
         if(!internal::fit_similarity({from[a], from[b], from[c]}, {to[a], to[b], to[c]}, unit, s)) continue;
         if(s.rotation_degrees() > options.max_rotation_degrees) continue;
         residuals(s, r);
-        sorted = r;
-        std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(h - 1), sorted.end());
-        if(sorted[h - 1] < best_median) best_median = sorted[h - 1], best = s;
+        if(const double med = weighted_median(r); med < best_median) best_median = med, best = s;
       }
   if(!std::isfinite(best_median)) return fit;
 
@@ -308,7 +355,7 @@ inline Face_shape_fit fit_face_shape_model(const Face_shape_model& model, const 
     std::vector<Eigen::Vector3d> f, t;
     std::vector<double> w;
     for(std::size_t j = 0; j < m; ++j)
-      if(inlier[j]) f.push_back(from[j]), t.push_back(to[j]), w.push_back(1 / (spread[j] * spread[j]));
+      if(inlier[j]) f.push_back(from[j]), t.push_back(to[j]), w.push_back(weight[j] / (spread[j] * spread[j]));
     Similarity_3 s;
     if(f.size() < 3 || !internal::fit_similarity(f, t, w, s) || s.rotation_degrees() > options.max_rotation_degrees) break;
     residuals(s, r);
@@ -326,10 +373,16 @@ inline Face_shape_fit fit_face_shape_model(const Face_shape_model& model, const 
     fit.inlier[index[j]] = r[j] <= options.inlier_threshold;
     fit.n_inliers += fit.inlier[index[j]];
   }
-  fit.inlier_share = double(fit.n_inliers) / double(n);
   const double t2 = options.inlier_threshold * options.inlier_threshold;
+  double total = 0, fitting = 0;
   fit.cost = 0;
-  for(double res : fit.standardized_residual) fit.cost += std::isnan(res) ? t2 : std::min(res * res, t2);
+  for(std::size_t i = 0; i < n; ++i) {
+    const double res = fit.standardized_residual[i], w = weight_of(i);
+    total += w;
+    fitting += fit.inlier[i] ? w : 0;
+    fit.cost += w * (std::isnan(res) ? t2 : std::min(res * res, t2));
+  }
+  fit.inlier_share = total > 0 ? fitting / total : 0;
   return fit;
 }
 
@@ -370,6 +423,7 @@ inline Face_shape_model face_shape_model_from_json(const Json_value& document)
     model.mean.emplace_back(mean->array[0].number, mean->array[1].number, mean->array[2].number);
     model.spread.push_back(spread->number);
   }
+  assign_unit_weights(model);
   if(model.index_of("right_eye_outer") < 0 || model.index_of("left_eye_outer") < 0 || model.names.size() < 3)
     throw Invalid_input("face model JSON: needs at least three landmarks, the outer eye corners among them");
   return model;
@@ -429,13 +483,16 @@ struct Face_model_check_report {
 /// confidence `exp(-r^2 / 2)` from its standardized residual `r`, and replaces each outlier and
 /// each missing model landmark by the model's prediction at the nearest vertex of `vertices` (input
 /// coordinates; index = the landmark's `vertex`), with source "face_model" and confidence 0, or
-/// reports it missing when no vertex lies near the prediction. Landmarks the model does not know
-/// keep their place and get no confidence. Without a valid fit nothing changes and the score is 0.
+/// reports it missing when no vertex lies near the prediction or the nearest one is on the mesh's
+/// border (`on_border`, per vertex, when given: a cut or a crop's rim is not where the landmark
+/// is). Landmarks the model does not know keep their place and get no confidence. Without a valid
+/// fit nothing changes and the score is 0.
 template <class ToCanonical, class FromCanonical>
 Face_model_check_report check_landmarks_with_face_model(const Face_shape_model& model, Landmark_set& landmarks,
                                                         const std::vector<Eigen::Vector3d>& vertices,
                                                         const ToCanonical& canonical, const FromCanonical& from_canonical,
-                                                        const Face_model_check_options& options = {})
+                                                        const Face_model_check_options& options = {},
+                                                        const std::vector<char>* on_border = nullptr)
 {
   Face_model_check_report report;
   Landmark_set in_frame;
@@ -465,7 +522,8 @@ Face_model_check_report check_landmarks_with_face_model(const Face_shape_model& 
     const Eigen::Vector3d prediction = from_canonical(fit.predicted(model, i));
     const auto [v, gap] = vertices.empty() ? std::make_pair(std::size_t(0), std::numeric_limits<double>::infinity())
                                            : nearest_vertex(prediction);
-    const bool on_surface = options.predict_from_model && gap <= options.max_surface_gap * fit.transform.scale * model.spread[i];
+    const bool on_surface = options.predict_from_model && gap <= options.max_surface_gap * fit.transform.scale * model.spread[i] &&
+                            !(on_border && v < on_border->size() && (*on_border)[v]);
     if(on_surface) {
       Landmark l{name, vertices[v], std::int64_t(v), "face_model"};
       l.confidence = 0;
@@ -481,7 +539,8 @@ Face_model_check_report check_landmarks_with_face_model(const Face_shape_model& 
     } else if(found) {
       char buffer[160];
       std::snprintf(buffer, sizeof buffer, "the detection lies %.1f spreads off the face model's constellation%s",
-                    fit.standardized_residual[i], options.predict_from_model ? ", and no surface lies where the model puts it" : "");
+                    fit.standardized_residual[i],
+                    options.predict_from_model ? ", and no surface (or only the mesh's border) lies where the model puts it" : "");
       landmarks.missing.push_back({name, buffer});
       landmarks.landmarks.erase(it);
       report.removed.push_back(name);

@@ -46,6 +46,10 @@ struct Facial_landmark_options {
   /// model best (lowest `Face_shape_fit::cost`) is kept, the first wins ties.
   bool try_hypotheses = true;
   std::vector<double> root_reaches{0.45, 0.3, 0.2};
+  /// ... and each of these multiples of the head size (the RMS radius of the whole mesh) as the
+  /// length every head proportion is a multiple of: shoulders, a bust's base or a crown make the
+  /// mesh larger than the head, a face-only scan smaller.
+  std::vector<double> head_size_factors{0.7, 0.5};
 };
 
 /// \ingroup HF_head
@@ -138,7 +142,11 @@ Facial_landmark_result detect_facial_landmarks(const TriangleMesh& tm, const Fac
   if(!result.frame.found) return result;
   const Head_frame estimated_frame = result.frame.frame;
   std::vector<Eigen::Vector3d> positions(n);
-  for(auto v : vertices(tm)) positions[get(index, v)] = internal::to_eigen(get(vpm, v));
+  std::vector<char> on_border(n, 0);
+  for(auto v : vertices(tm)) {
+    positions[get(index, v)] = internal::to_eigen(get(vpm, v));
+    on_border[get(index, v)] = bool(CGAL::is_border(v, tm));
+  }
   if(result.frame.method == "auto") {
     result.nose_tip_vertex = result.frame.nose_tip_vertex;
   } else {
@@ -153,25 +161,28 @@ Facial_landmark_result detect_facial_landmarks(const TriangleMesh& tm, const Fac
   compute_meyer_curvatures(tm, curvatures, Meyer_options{}, np);
   result.timings.emplace_back("curvature", seconds_since(start));
 
-  start = Clock::now();
+  std::vector<double> mean_curvature(n, std::numeric_limits<double>::quiet_NaN());
+  for(auto v : vertices(tm))
+    if(const Curvature_estimate<GT> e = get(curvatures, v); e.is_valid()) mean_curvature[get(index, v)] = CGAL::to_double(e.mean);
+
+  // the important areas depend on the head size; everything after them also on the frame and on
+  // the nose root's place: each hypothesis runs from here
   auto selected = get(CGAL::dynamic_vertex_property_t<std::uint8_t>(), tm);
-  for(auto v : vertices(tm)) put(selected, v, std::uint8_t(0));
-  result.areas = detect_important_areas(tm, curvatures, estimated_frame.scale, selected, options.areas, np);
-  result.timings.emplace_back("important_areas", seconds_since(start));
-
-  result.selected.resize(n);
-  result.evaluation.assign(n, std::numeric_limits<double>::quiet_NaN());
-  result.mean_curvature.assign(n, std::numeric_limits<double>::quiet_NaN());
-  for(auto v : vertices(tm)) {
-    const std::size_t i = get(index, v);
-    const Curvature_estimate<GT> e = get(curvatures, v);
-    result.selected[i] = get(selected, v);
-    result.evaluation[i] = quantity_value(e, options.areas.quantity);
-    if(e.is_valid()) result.mean_curvature[i] = CGAL::to_double(e.mean);
-  }
-
-  // everything after the important areas depends on the frame and on the nose root's place
   auto areas = get(CGAL::dynamic_vertex_property_t<std::int32_t>(), tm);
+  auto run_areas = [&](Facial_landmark_result& r, double head_size) {
+    const auto t0 = Clock::now();
+    for(auto v : vertices(tm)) put(selected, v, std::uint8_t(0));
+    r.areas = detect_important_areas(tm, curvatures, head_size, selected, options.areas, np);
+    r.selected.resize(n);
+    r.evaluation.assign(n, std::numeric_limits<double>::quiet_NaN());
+    for(auto v : vertices(tm)) {
+      const std::size_t i = get(index, v);
+      r.selected[i] = get(selected, v);
+      r.evaluation[i] = quantity_value(get(curvatures, v), options.areas.quantity);
+    }
+    r.timings.emplace_back("important_areas", seconds_since(t0));
+  };
+  // `selected` must hold `r.selected` (the areas of the hypothesis' head size)
   auto run_hypothesis = [&](Facial_landmark_result& r, const Head_frame& f, const Area_separation_options& separation) {
     auto t0 = Clock::now();
     r.separation = separate_head_areas(tm, f, result.nose_tip_vertex, selected, areas, separation, np);
@@ -180,16 +191,18 @@ Facial_landmark_result detect_facial_landmarks(const TriangleMesh& tm, const Fac
     r.timings.emplace_back("area_separation", seconds_since(t0));
     if(!options.find_landmarks) return;
     t0 = Clock::now();
-    r.landmarks = find_all_control_points(tm, f, r.separation.profile, r.area_of_vertex, result.mean_curvature, result.evaluation,
+    r.landmarks = find_all_control_points(tm, f, r.separation.profile, r.area_of_vertex, mean_curvature, r.evaluation,
                                           options.control_points, nullptr, np);
     r.timings.emplace_back("control_points", seconds_since(t0));
     if(options.face_model.empty()) return;
     t0 = Clock::now();
     r.face_check = check_landmarks_with_face_model(
         options.face_model, r.landmarks, positions, [&](const Eigen::Vector3d& p) { return f.to_canonical(p); },
-        [&](const Eigen::Vector3d& c) { return f.from_canonical(c); }, options.face_check);
+        [&](const Eigen::Vector3d& c) { return f.from_canonical(c); }, options.face_check, &on_border);
     r.timings.emplace_back("face_model", seconds_since(t0));
   };
+  result.mean_curvature = mean_curvature;
+  run_areas(result, estimated_frame.scale);
   run_hypothesis(result, estimated_frame, options.separation);
   if(!options.try_hypotheses || !options.find_landmarks || options.face_model.empty()) return result;
 
@@ -198,46 +211,68 @@ Facial_landmark_result detect_facial_landmarks(const TriangleMesh& tm, const Fac
     Area_separation_options separation;
     std::string name;
   };
-  std::vector<Hypothesis> hypotheses;
+  std::vector<Hypothesis> frame_and_root;
   for(const bool flipped : {false, true}) {
     if(flipped && result.frame.method != "auto") continue;
     const std::string turned = flipped ? "frame upside down, " : "";
-    if(flipped) hypotheses.push_back({true, options.separation, turned + "default nose root"});
+    frame_and_root.push_back({flipped, options.separation, turned + "default nose root"});
     for(const bool corner : {false, true})
       for(const double reach : options.root_reaches) {
         Area_separation_options s = options.separation;
         s.root_reach = reach;
         s.root_at_corner = corner;
-        hypotheses.push_back({flipped, s, turned + "nose root " + (corner ? "corner" : "valley") + " within " +
-                                              internal::json_number(reach) + " head sizes"});
+        frame_and_root.push_back({flipped, s, turned + "nose root " + (corner ? "corner" : "valley") + " within " +
+                                                  internal::json_number(reach) + " head sizes"});
       }
   }
-  Head_frame flipped_frame = estimated_frame;
-  flipped_frame.up = -estimated_frame.up;
-  flipped_frame.right = -estimated_frame.right;
   const double mean_edge = internal::mean_canonical_edge(tm, positions);  // a length: the same in any frame
-  std::vector<std::pair<bool, std::size_t>> tried{{false, result.separation.profile.nose_root}};
   std::vector<Eigen::Vector3d> canonical(n);
-  for(const Hypothesis& h : hypotheses) {
-    const Head_frame& f = h.flipped ? flipped_frame : estimated_frame;
-    // the profile decides the rest: a nose root already tried gives the same landmarks
-    for(std::size_t i = 0; i < n; ++i) canonical[i] = f.to_canonical(positions[i]);
-    const Face_profile profile = find_face_profile(canonical, result.nose_tip_vertex, f.scale, std::max(0.02 * f.scale, mean_edge),
-                                                   h.separation.root_reach, h.separation.root_at_corner);
-    if(std::find(tried.begin(), tried.end(), std::make_pair(h.flipped, profile.nose_root)) != tried.end()) continue;
-    tried.emplace_back(h.flipped, profile.nose_root);
-    Facial_landmark_result other;
-    run_hypothesis(other, f, h.separation);
-    ++result.n_hypotheses;
-    for(auto& [step, seconds] : other.timings) result.timings.emplace_back(step + " (other hypotheses)", seconds);
-    if(other.face_check.fit.cost < result.face_check.fit.cost) {
-      result.separation = std::move(other.separation);
-      result.area_of_vertex = std::move(other.area_of_vertex);
-      result.landmarks = std::move(other.landmarks);
-      result.face_check = std::move(other.face_check);
-      result.frame.frame = f;
-      result.frame_flipped = h.flipped;
-      result.hypothesis = h.name;
+  std::vector<double> size_factors{1.0};
+  size_factors.insert(size_factors.end(), options.head_size_factors.begin(), options.head_size_factors.end());
+  for(const double factor : size_factors) {
+    Head_frame upright = estimated_frame;
+    upright.scale *= factor;
+    Head_frame flipped_frame = upright;
+    flipped_frame.up = -upright.up;
+    flipped_frame.right = -upright.right;
+    Facial_landmark_result sized;  // the important areas at this head size
+    sized.mean_curvature = mean_curvature;
+    if(factor == 1.0) {
+      sized.areas = result.areas;
+      sized.selected = result.selected;
+      sized.evaluation = result.evaluation;
+      for(auto v : vertices(tm)) put(selected, v, result.selected[get(index, v)]);
+    } else {
+      run_areas(sized, upright.scale);
+      ++result.n_hypotheses;
+      for(auto& [step, seconds] : sized.timings) result.timings.emplace_back(step + " (other hypotheses)", seconds);
+    }
+    const std::string size_name = factor == 1.0 ? "" : internal::json_number(factor) + " x head size, ";
+    std::vector<std::pair<bool, std::size_t>> tried;
+    if(factor == 1.0) tried.emplace_back(false, result.separation.profile.nose_root);
+    for(const Hypothesis& h : frame_and_root) {
+      const Head_frame& f = h.flipped ? flipped_frame : upright;
+      // the profile decides the rest: a nose root already tried at this size gives the same landmarks
+      for(std::size_t i = 0; i < n; ++i) canonical[i] = f.to_canonical(positions[i]);
+      const Face_profile profile = find_face_profile(canonical, result.nose_tip_vertex, f.scale, std::max(0.02 * f.scale, mean_edge),
+                                                     h.separation.root_reach, h.separation.root_at_corner);
+      if(std::find(tried.begin(), tried.end(), std::make_pair(h.flipped, profile.nose_root)) != tried.end()) continue;
+      tried.emplace_back(h.flipped, profile.nose_root);
+      Facial_landmark_result other = sized;
+      other.timings.clear();
+      run_hypothesis(other, f, h.separation);
+      ++result.n_hypotheses;
+      for(auto& [step, seconds] : other.timings) result.timings.emplace_back(step + " (other hypotheses)", seconds);
+      if(other.face_check.fit.cost < result.face_check.fit.cost) {
+        other.timings = std::move(result.timings);
+        other.frame = result.frame;
+        other.frame.frame = f;
+        other.nose_tip_vertex = result.nose_tip_vertex;
+        other.n_hypotheses = result.n_hypotheses;
+        other.frame_flipped = h.flipped;
+        other.hypothesis = size_name + h.name;
+        result = std::move(other);
+      }
     }
   }
   return result;
