@@ -37,6 +37,8 @@ int head_command(const std::vector<std::string>& raw, const std::string& command
                                       "them) exit 3 'no head found' (default 0.5)"},
       {"hypotheses", true, false, "on (default): also score the frame upside down and other nose-root places with the "
                                   "face model and keep the most face-like; off: the first frame and profile only"},
+      {"head-sizes", true, false, "the multiples of the head size tried as hypotheses, e.g. 0.7,0.5 (default none)"},
+      {"root-reaches", true, false, "the nose-root windows tried as hypotheses, in head sizes above the tip (default 0.45,0.3,0.2; none)"},
       {"model-predictions", true, false, "on (default): a landmark the detectors miss or misplace is put where the face "
                                          "model predicts it (source face_model, confidence 0); off: reported missing"},
       {"force", false, false, "write the outputs even when the face score is below --min-face-score (exit 0, with a warning)"},
@@ -112,6 +114,25 @@ int head_command(const std::vector<std::string>& raw, const std::string& command
   };
   options.try_hypotheses = on_off("hypotheses");
   options.face_check.predict_from_model = on_off("model-predictions");
+  auto number_list = [&](const std::string& flag, std::vector<double>& out) {
+    const auto text = args.get(flag);
+    if(!text) return;
+    out.clear();
+    if(*text == "none") return;
+    std::size_t begin = 0;
+    while(begin <= text->size()) {
+      const std::size_t end = std::min(text->find(',', begin), text->size());
+      const std::string item = text->substr(begin, end - begin);
+      double value = 0;
+      const auto [last, error] = std::from_chars(item.data(), item.data() + item.size(), value);
+      if(error != std::errc() || last != item.data() + item.size() || !(value > 0) || value > 10)
+        throw Usage_error(command + ": --" + flag + " takes numbers in (0, 10] separated by commas, or none");
+      out.push_back(value);
+      begin = end + 1;
+    }
+  };
+  number_list("head-sizes", options.head_size_factors);
+  number_list("root-reaches", options.root_reaches);
   const double min_face_score = args.get_number("min-face-score", 0.5);
   if(!(min_face_score >= 0 && min_face_score <= 1)) throw Usage_error(command + ": --min-face-score must lie in [0, 1]");
 

@@ -42,14 +42,21 @@ struct Facial_landmark_options {
   Face_model_check_options face_check;
   /// besides the first frame and profile, also score the estimated frame upside down (up and
   /// right negated) and the nose root within each of `root_reaches` head sizes above the tip, as
-  /// the profile's deepest valley and as its corner; the hypothesis whose landmarks fit the face
-  /// model best (lowest `Face_shape_fit::cost`) is kept, the first wins ties.
+  /// the profile's deepest valley and as its corner. A hypothesis replaces the one kept so far
+  /// when its face score is higher by more than `hypothesis_margin`, so the first hypotheses (the
+  /// estimated frame and the default profile come first) win near-ties: among hypotheses that
+  /// explain the face equally well the simplest is kept, rather than the one whose residuals
+  /// happen to be smallest.
   bool try_hypotheses = true;
+  /// a third of one anatomical unit's share of the face score (7 units): a lid point's worth of
+  /// difference is within the detectors' noise.
+  double hypothesis_margin = 0.05;
   std::vector<double> root_reaches{0.45, 0.3, 0.2};
   /// ... and each of these multiples of the head size (the RMS radius of the whole mesh) as the
   /// length every head proportion is a multiple of: shoulders, a bust's base or a crown make the
-  /// mesh larger than the head, a face-only scan smaller.
-  std::vector<double> head_size_factors{0.7, 0.5};
+  /// mesh larger than the head. Empty by default: on the annotated heads {0.7, 0.5} changed no
+  /// head's result once the nose-root hypotheses run (doc/head_pipeline.md, "Rules kept and dropped").
+  std::vector<double> head_size_factors;
 };
 
 /// \ingroup HF_head
@@ -114,7 +121,7 @@ Landmark_set find_all_control_points(const TriangleMesh& tm, const Head_frame& f
 /// (`separate_head_areas()`), the control points (`find_all_control_points()`) and their check
 /// against the face shape model (`check_landmarks_with_face_model()`): a detection outside the
 /// spread the model allows is replaced by the model's prediction or reported missing, and the
-/// hypothesis with the most face-like constellation is kept. `result.face_check.face_score` (the
+/// hypothesis with the most face-like constellation (highest face score) is kept. `result.face_check.face_score` (the
 /// share of the model's landmarks found where a face has them) tells a head from a body, a
 /// sphere or a terrain: `doc/head_pipeline.md` gives the measured scores.
 ///
@@ -263,7 +270,7 @@ Facial_landmark_result detect_facial_landmarks(const TriangleMesh& tm, const Fac
       run_hypothesis(other, f, h.separation);
       ++result.n_hypotheses;
       for(auto& [step, seconds] : other.timings) result.timings.emplace_back(step + " (other hypotheses)", seconds);
-      if(other.face_check.fit.cost < result.face_check.fit.cost) {
+      if(other.face_check.face_score > result.face_check.face_score + options.hypothesis_margin) {
         other.timings = std::move(result.timings);
         other.frame = result.frame;
         other.frame.frame = f;
