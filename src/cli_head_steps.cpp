@@ -155,25 +155,39 @@ int run_landmarks(const std::vector<std::string>& raw)
   const Read_report read = read_triangle_mesh(input, mesh);
   std::vector<std::uint8_t> feature;
   if(const auto file = args.get("features")) feature = read_feature_mask(*file, mesh);  // checked before the slow steps
-  progress.step("areas");
-  const Head_steps steps = head_steps(mesh, args.get("regions"), true);
   // measured on the sample heads: the §4.5 recipes' feature vertices give worse corners than |H| (mannequin-devil's
   // inner eye corners 38-41 % IOD against 5-6 %), so they are used only when asked for
   const bool from_features = !feature.empty() || args.has("config") || args.has("area-feature");
-  if(from_features && feature.empty()) {
-    progress.step("features");
-    feature = run_area_feature_step(mesh, steps.area_of_vertex, configuration).feature;
+  progress.step("areas");
+  Head_steps steps;
+  Landmark_set landmarks;
+  if(!args.get("regions") && !from_features) {
+    // the method of `auto`, its hypotheses and face model included
+    Head_pipeline_options options;
+    options.find_features = false;
+    Head_pipeline_result result = run_head_pipeline(mesh, options);
+    if(!result.frame.found) throw Task_failed("no head found: " + result.frame.reason);
+    steps.frame = result.frame;
+    steps.area_of_vertex = std::move(result.area_of_vertex);
+    steps.profile = result.separation.profile;
+    landmarks = std::move(result.landmarks);
+  } else {
+    steps = head_steps(mesh, args.get("regions"), true);
+    if(from_features && feature.empty()) {
+      progress.step("features");
+      feature = run_area_feature_step(mesh, steps.area_of_vertex, configuration).feature;
+    }
+    progress.step("control points");
+    Mesh::Property_map<Mesh::Vertex_index, Curvature_estimate<Kernel>> curvatures =
+        mesh.add_property_map<Mesh::Vertex_index, Curvature_estimate<Kernel>>("v:hf_landmark_curvature").first;
+    compute_meyer_curvatures(mesh, curvatures);
+    std::vector<double> mean(mesh.number_of_vertices(), std::numeric_limits<double>::quiet_NaN()), evaluation = mean;
+    for(auto v : mesh.vertices())
+      if(curvatures[v].is_valid()) mean[v.idx()] = curvatures[v].mean, evaluation[v.idx()] = std::abs(curvatures[v].mean);
+    mesh.remove_property_map(curvatures);
+    landmarks = find_all_control_points(mesh, steps.frame.frame, steps.profile, steps.area_of_vertex, mean, evaluation,
+                                        Control_point_options{}, from_features ? &feature : nullptr);
   }
-  progress.step("control points");
-  Mesh::Property_map<Mesh::Vertex_index, Curvature_estimate<Kernel>> curvatures =
-      mesh.add_property_map<Mesh::Vertex_index, Curvature_estimate<Kernel>>("v:hf_landmark_curvature").first;
-  compute_meyer_curvatures(mesh, curvatures);
-  std::vector<double> mean(mesh.number_of_vertices(), std::numeric_limits<double>::quiet_NaN()), evaluation = mean;
-  for(auto v : mesh.vertices())
-    if(curvatures[v].is_valid()) mean[v.idx()] = curvatures[v].mean, evaluation[v.idx()] = std::abs(curvatures[v].mean);
-  mesh.remove_property_map(curvatures);
-  Landmark_set landmarks = find_all_control_points(mesh, steps.frame.frame, steps.profile, steps.area_of_vertex, mean, evaluation,
-                                                   Control_point_options{}, from_features ? &feature : nullptr);
   for(auto& l : landmarks.landmarks) l.vertex = file_vertex_of(read, l.vertex);
 
   progress.step("writing");
