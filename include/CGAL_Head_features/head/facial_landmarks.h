@@ -190,9 +190,9 @@ Facial_landmark_result detect_facial_landmarks(const TriangleMesh& tm, const Fac
     r.timings.emplace_back("important_areas", seconds_since(t0));
   };
   // `selected` must hold `r.selected` (the areas of the hypothesis' head size)
-  auto run_hypothesis = [&](Facial_landmark_result& r, const Head_frame& f, const Area_separation_options& separation) {
+  auto run_hypothesis = [&](Facial_landmark_result& r, const Head_frame& f, std::size_t tip, const Area_separation_options& separation) {
     auto t0 = Clock::now();
-    r.separation = separate_head_areas(tm, f, result.nose_tip_vertex, selected, areas, separation, np);
+    r.separation = separate_head_areas(tm, f, tip, selected, areas, separation, np);
     r.area_of_vertex.resize(n);
     for(auto v : vertices(tm)) r.area_of_vertex[get(index, v)] = get(areas, v);
     r.timings.emplace_back("area_separation", seconds_since(t0));
@@ -210,38 +210,47 @@ Facial_landmark_result detect_facial_landmarks(const TriangleMesh& tm, const Fac
   };
   result.mean_curvature = mean_curvature;
   run_areas(result, estimated_frame.scale);
-  run_hypothesis(result, estimated_frame, options.separation);
+  run_hypothesis(result, estimated_frame, result.nose_tip_vertex, options.separation);
   if(!options.try_hypotheses || !options.find_landmarks || options.face_model.empty()) return result;
 
-  struct Hypothesis {
+  // the frames: the estimated one, the other protruding midline points as nose tips, each also
+  // upside down (an estimated frame only: a stated one is the user's)
+  struct Frame_hypothesis {
+    Head_frame frame;
+    std::size_t tip;
     bool flipped;
-    Area_separation_options separation;
     std::string name;
   };
-  std::vector<Hypothesis> frame_and_root;
-  for(const bool flipped : {false, true}) {
-    if(flipped && result.frame.method != "auto") continue;
-    const std::string turned = flipped ? "frame upside down, " : "";
-    frame_and_root.push_back({flipped, options.separation, turned + "default nose root"});
-    for(const bool corner : {false, true})
-      for(const double reach : options.root_reaches) {
-        Area_separation_options s = options.separation;
-        s.root_reach = reach;
-        s.root_at_corner = corner;
-        frame_and_root.push_back({flipped, s, turned + "nose root " + (corner ? "corner" : "valley") + " within " +
-                                                  internal::json_number(reach) + " head sizes"});
-      }
+  std::vector<Frame_hypothesis> frames{{estimated_frame, result.nose_tip_vertex, false, ""}};
+  if(result.frame.method == "auto") {
+    for(std::size_t k = 0; k < result.frame.alternatives.size(); ++k)
+      frames.push_back({result.frame.alternatives[k].first, result.frame.alternatives[k].second, false,
+                        "nose tip candidate " + std::to_string(k + 2) + ", "});
+    for(std::size_t k = 0, count = frames.size(); k < count; ++k) {
+      Frame_hypothesis flipped = frames[k];
+      flipped.frame.up = -frames[k].frame.up;
+      flipped.frame.right = -frames[k].frame.right;
+      flipped.flipped = true;
+      flipped.name += "frame upside down, ";
+      frames.push_back(flipped);
+    }
   }
+  std::vector<std::pair<std::string, Area_separation_options>> roots{{"default nose root", options.separation}};
+  for(const bool corner : {false, true})
+    for(const double reach : options.root_reaches) {
+      Area_separation_options s = options.separation;
+      s.root_reach = reach;
+      s.root_at_corner = corner;
+      roots.emplace_back(std::string("nose root ") + (corner ? "corner" : "valley") + " within " + internal::json_number(reach) +
+                             " head sizes",
+                         s);
+    }
+
   const double mean_edge = internal::mean_canonical_edge(tm, positions);  // a length: the same in any frame
   std::vector<Eigen::Vector3d> canonical(n);
   std::vector<double> size_factors{1.0};
   size_factors.insert(size_factors.end(), options.head_size_factors.begin(), options.head_size_factors.end());
   for(const double factor : size_factors) {
-    Head_frame upright = estimated_frame;
-    upright.scale *= factor;
-    Head_frame flipped_frame = upright;
-    flipped_frame.up = -upright.up;
-    flipped_frame.right = -upright.right;
     Facial_landmark_result sized;  // the important areas at this head size
     sized.mean_curvature = mean_curvature;
     if(factor == 1.0) {
@@ -250,35 +259,39 @@ Facial_landmark_result detect_facial_landmarks(const TriangleMesh& tm, const Fac
       sized.evaluation = result.evaluation;
       for(auto v : vertices(tm)) put(selected, v, result.selected[get(index, v)]);
     } else {
-      run_areas(sized, upright.scale);
+      run_areas(sized, factor * estimated_frame.scale);
       ++result.n_hypotheses;
       for(auto& [step, seconds] : sized.timings) result.timings.emplace_back(step + " (other hypotheses)", seconds);
     }
     const std::string size_name = factor == 1.0 ? "" : internal::json_number(factor) + " x head size, ";
-    std::vector<std::pair<bool, std::size_t>> tried;
-    if(factor == 1.0) tried.emplace_back(false, result.separation.profile.nose_root);
-    for(const Hypothesis& h : frame_and_root) {
-      const Head_frame& f = h.flipped ? flipped_frame : upright;
-      // the profile decides the rest: a nose root already tried at this size gives the same landmarks
+    for(std::size_t fi = 0; fi < frames.size(); ++fi) {
+      Head_frame f = frames[fi].frame;
+      f.scale *= factor;
       for(std::size_t i = 0; i < n; ++i) canonical[i] = f.to_canonical(positions[i]);
-      const Face_profile profile = find_face_profile(canonical, result.nose_tip_vertex, f.scale, std::max(0.02 * f.scale, mean_edge),
-                                                     h.separation.root_reach, h.separation.root_at_corner);
-      if(std::find(tried.begin(), tried.end(), std::make_pair(h.flipped, profile.nose_root)) != tried.end()) continue;
-      tried.emplace_back(h.flipped, profile.nose_root);
-      Facial_landmark_result other = sized;
-      other.timings.clear();
-      run_hypothesis(other, f, h.separation);
-      ++result.n_hypotheses;
-      for(auto& [step, seconds] : other.timings) result.timings.emplace_back(step + " (other hypotheses)", seconds);
-      if(other.face_check.face_score > result.face_check.face_score + options.hypothesis_margin) {
-        other.timings = std::move(result.timings);
-        other.frame = result.frame;
-        other.frame.frame = f;
-        other.nose_tip_vertex = result.nose_tip_vertex;
-        other.n_hypotheses = result.n_hypotheses;
-        other.frame_flipped = h.flipped;
-        other.hypothesis = size_name + h.name;
-        result = std::move(other);
+      std::vector<std::size_t> tried;  // nose roots already tried in this frame give the same landmarks
+      for(std::size_t ri = 0; ri < roots.size(); ++ri) {
+        const Area_separation_options& separation = roots[ri].second;
+        const Face_profile profile = find_face_profile(canonical, frames[fi].tip, f.scale, std::max(0.02 * f.scale, mean_edge),
+                                                       separation.root_reach, separation.root_at_corner);
+        if(std::find(tried.begin(), tried.end(), profile.nose_root) != tried.end()) continue;
+        tried.push_back(profile.nose_root);
+        if(factor == 1.0 && fi == 0 && ri == 0) continue;  // the first hypothesis, run above
+        Facial_landmark_result other = sized;
+        other.timings.clear();
+        run_hypothesis(other, f, frames[fi].tip, separation);
+        ++result.n_hypotheses;
+        for(auto& [step, seconds] : other.timings) result.timings.emplace_back(step + " (other hypotheses)", seconds);
+        if(other.face_check.face_score > result.face_check.face_score + options.hypothesis_margin) {
+          other.timings = std::move(result.timings);
+          other.frame = result.frame;
+          other.frame.frame = f;
+          other.nose_tip_vertex = frames[fi].tip;
+          other.frame.nose_tip_vertex = frames[fi].tip;
+          other.n_hypotheses = result.n_hypotheses;
+          other.frame_flipped = frames[fi].flipped;
+          other.hypothesis = size_name + frames[fi].name + roots[ri].first;
+          result = std::move(other);
+        }
       }
     }
   }

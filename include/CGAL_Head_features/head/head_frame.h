@@ -23,6 +23,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace CGAL_Head_features {
@@ -63,6 +64,11 @@ struct Head_frame_estimate {
   double up_margin = std::numeric_limits<double>::quiet_NaN();          ///< profile asymmetry used for the up sign, in [-1, 1]
   double confidence = 0;                                                ///< in [0, 1]
   std::size_t nose_tip_vertex = std::numeric_limits<std::size_t>::max(); ///< vertex index (auto mode)
+  /// other frames (auto mode): the same symmetry plane with the next most protruding midline
+  /// points, at least `Head_frame_options::tip_candidate_separation` head sizes from each other
+  /// and from the nose tip, as their nose tips (a bust's cut edge, a crown or a chin can stand
+  /// out more than the nose); each with its nose tip vertex.
+  std::vector<std::pair<Head_frame, std::size_t>> alternatives;
 };
 
 /// \ingroup HF_head
@@ -78,6 +84,10 @@ struct Head_frame_options {
   /// a nose protruding less than this (fraction of the scale) means "no nose".
   /// (Heads measure 0.11-0.14; a torus cut through its rim 0.04.)
   double min_nose_protrusion = 0.07;
+  /// how many other protruding midline points become alternative frames, and how far (head
+  /// sizes) they lie from each other at least.
+  std::size_t max_alternative_tips = 2;
+  double tip_candidate_separation = 0.25;
 };
 
 /// \ingroup HF_head
@@ -333,8 +343,13 @@ Head_frame_estimate estimate_head_frame(const TriangleMesh& tm, const Head_frame
   double best_protrusion = -std::numeric_limits<double>::infinity();
   std::size_t tip = 0;
   int tip_dir = 0;
+  // per midline vertex, its largest protrusion and the direction of it
+  std::vector<std::tuple<double, std::size_t, int>> protruding;
+  protruding.reserve(midline.size());
   for(std::size_t m : midline) {
     const Eigen::Vector3d& p = points[m];
+    double own = -std::numeric_limits<double>::infinity();
+    int own_dir = 0;
     for(int k = 0; k < n_directions; ++k) {
       const double h = dirs[k].dot(p);
       double far_max = -std::numeric_limits<double>::infinity();
@@ -344,79 +359,100 @@ Head_frame_estimate estimate_head_frame(const TriangleMesh& tm, const Head_frame
           break;
         }
       const double protrusion = h - far_max;
+      if(protrusion > own) own = protrusion, own_dir = k;
       if(protrusion > best_protrusion || (protrusion == best_protrusion && m < tip)) {
         best_protrusion = protrusion;
         tip = m;
         tip_dir = k;
       }
     }
+    protruding.emplace_back(-own, m, own_dir);
   }
   if(midline.empty()) best_protrusion = 0;
   result.nose_protrusion = best_protrusion / scale;
   result.nose_tip_vertex = tip;
 
-  // forward: the mean normal of the face around the nose (the nose's own sides cancel out),
-  // in the symmetry plane; the direction of largest protrusion leans down along the columella
-  const Eigen::Vector3d t = points[tip];
-  const double nose_height = std::max(best_protrusion, 1e-12 * scale);
-  Eigen::Vector3d face_normal = Eigen::Vector3d::Zero();
-  for(auto f : faces(tm)) {
-    std::array<Eigen::Vector3d, 3> q;
-    int j = 0;
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
-      if(j < 3) q[j] = internal::to_eigen(get(vpm, target(h, tm)));
-      ++j;
+  // the frame of a nose tip candidate: forward is the mean normal of the face around the nose
+  // (the nose's own sides cancel out), in the symmetry plane; the direction of largest
+  // protrusion leans down along the columella
+  auto frame_of_tip = [&](std::size_t& tip_vertex, int tip_dir, double protrusion, double& up_margin) {
+    const Eigen::Vector3d t = points[tip_vertex];
+    const double nose_height = std::max(protrusion, 1e-12 * scale);
+    Eigen::Vector3d face_normal = Eigen::Vector3d::Zero();
+    for(auto f : faces(tm)) {
+      std::array<Eigen::Vector3d, 3> q;
+      int j = 0;
+      for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
+        if(j < 3) q[j] = internal::to_eigen(get(vpm, target(h, tm)));
+        ++j;
+      }
+      if(j != 3 || ((q[0] + q[1] + q[2]) / 3 - t).norm() > 3 * nose_height) continue;
+      face_normal += (q[1] - q[0]).cross(q[2] - q[0]);
     }
-    if(j != 3 || ((q[0] + q[1] + q[2]) / 3 - t).norm() > 3 * nose_height) continue;
-    face_normal += (q[1] - q[0]).cross(q[2] - q[0]);
-  }
-  Eigen::Vector3d f0 = face_normal - face_normal.dot(n) * n;
-  if(f0.norm() < 1e-12 * scale * scale) f0 = dirs[tip_dir];
-  f0.normalize();
-  if(f0.dot(dirs[tip_dir]) < 0) f0 = -f0;
-  const Eigen::Vector3d g = n.cross(f0);
-  // the tip: the most forward midline vertex near the most protruding one
-  for(std::size_t m : midline)
-    if((points[m] - points[tip]).norm() <= nose_height && f0.dot(points[m] - t) > 0) tip = m;
-  for(std::size_t m : midline)
-    if((points[m] - points[tip]).norm() <= nose_height && f0.dot(points[m] - points[tip]) > 0) tip = m;
+    Eigen::Vector3d f0 = face_normal - face_normal.dot(n) * n;
+    if(f0.norm() < 1e-12 * scale * scale) f0 = dirs[tip_dir];
+    f0.normalize();
+    if(f0.dot(dirs[tip_dir]) < 0) f0 = -f0;
+    const Eigen::Vector3d g = n.cross(f0);
+    // the tip_vertex: the most forward midline vertex near the most protruding one
+    const std::size_t start = tip_vertex;
+    for(std::size_t m : midline)
+      if((points[m] - points[start]).norm() <= nose_height && f0.dot(points[m] - t) > 0) tip_vertex = m;
+    for(std::size_t m : midline)
+      if((points[m] - points[start]).norm() <= nose_height && f0.dot(points[m] - points[tip_vertex]) > 0) tip_vertex = m;
+
+    // up sign: mean fall-off of the front profile within 1.5 nose heights above and below the tip_vertex
+    constexpr int n_bins = 12;
+    std::array<double, n_bins> above, below;
+    above.fill(-std::numeric_limits<double>::infinity());
+    below.fill(-std::numeric_limits<double>::infinity());
+    for(std::size_t m : midline) {
+      const Eigen::Vector3d d = points[m] - points[tip_vertex];
+      const double h = d.dot(g), depth = d.dot(f0);
+      const int bin = int(std::abs(h) / (1.5 * nose_height) * n_bins);
+      if(bin >= n_bins || depth < -3 * nose_height) continue;
+      auto& side = h >= 0 ? above : below;
+      side[bin] = std::max(side[bin], depth);
+    }
+    // bins without a midline vertex (sparse meshes, the mouth opening) are left out
+    auto mean_fall = [](const std::array<double, n_bins>& side) {
+      double sum = 0;
+      int count = 0;
+      for(double depth : side)
+        if(std::isfinite(depth)) {
+          sum -= depth;
+          ++count;
+        }
+      return count ? sum / count : std::numeric_limits<double>::infinity();
+    };
+    const double fall_above = mean_fall(above), fall_below = mean_fall(below);
+    const Eigen::Vector3d up = fall_above <= fall_below ? g : Eigen::Vector3d(-g);
+    up_margin = (std::max(fall_above, fall_below) - std::min(fall_above, fall_below)) / std::max(fall_above + fall_below, 1e-300);
+    Head_frame frame;
+    frame.up = up;
+    frame.forward = f0;
+    frame.right = f0.cross(up);
+    frame.origin = c;
+    frame.scale = scale;
+    return frame;
+  };
+  result.frame = frame_of_tip(tip, tip_dir, best_protrusion, result.up_margin);
   result.nose_tip_vertex = tip;
 
-  // up sign: mean fall-off of the front profile within 1.5 nose heights above and below the tip
-  constexpr int n_bins = 12;
-  std::array<double, n_bins> above, below;
-  above.fill(-std::numeric_limits<double>::infinity());
-  below.fill(-std::numeric_limits<double>::infinity());
-  for(std::size_t m : midline) {
-    const Eigen::Vector3d d = points[m] - points[tip];
-    const double h = d.dot(g), depth = d.dot(f0);
-    const int bin = int(std::abs(h) / (1.5 * nose_height) * n_bins);
-    if(bin >= n_bins || depth < -3 * nose_height) continue;
-    auto& side = h >= 0 ? above : below;
-    side[bin] = std::max(side[bin], depth);
+  // the next most protruding midline points, apart from the tip and from each other
+  std::sort(protruding.begin(), protruding.end());
+  std::vector<std::size_t> taken{tip};
+  const double separation = options.tip_candidate_separation * scale;
+  for(const auto& [neg, m, dir] : protruding) {
+    if(result.alternatives.size() >= options.max_alternative_tips) break;
+    if(-neg < options.min_nose_protrusion * scale) break;
+    if(std::any_of(taken.begin(), taken.end(), [&](std::size_t o) { return (points[o] - points[m]).norm() < separation; })) continue;
+    std::size_t candidate = m;
+    double margin = 0;
+    const Head_frame alternative = frame_of_tip(candidate, dir, -neg, margin);
+    taken.push_back(m);
+    result.alternatives.emplace_back(alternative, candidate);
   }
-  // bins without a midline vertex (sparse meshes, the mouth opening) are left out
-  auto mean_fall = [](const std::array<double, n_bins>& side) {
-    double sum = 0;
-    int count = 0;
-    for(double depth : side)
-      if(std::isfinite(depth)) {
-        sum -= depth;
-        ++count;
-      }
-    return count ? sum / count : std::numeric_limits<double>::infinity();
-  };
-  const double fall_above = mean_fall(above), fall_below = mean_fall(below);
-  const Eigen::Vector3d up = fall_above <= fall_below ? g : Eigen::Vector3d(-g);
-  result.up_margin = (std::max(fall_above, fall_below) - std::min(fall_above, fall_below)) /
-                     std::max(fall_above + fall_below, 1e-300);
-
-  Head_frame& frame = result.frame;
-  frame.up = up;
-  frame.forward = f0;
-  frame.right = f0.cross(up);
-  frame.origin = c;
-  frame.scale = scale;
 
   const double sym_score = std::clamp(1 - result.symmetry_residual / options.max_symmetry_residual, 0.0, 1.0);
   const double nose_score = std::clamp(result.nose_protrusion / (3 * options.min_nose_protrusion), 0.0, 1.0);
