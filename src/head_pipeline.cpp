@@ -68,6 +68,104 @@ render::Rgb area_colour(int area)
   return area == no_area ? render::unlabelled_colour : render::categorical_colour(area);
 }
 
+const render::Rgb detected_colour{220, 30, 30}, predicted_colour{255, 160, 0};
+
+// the part of `mesh` within `radius` of `centre` (faces with all corners inside), with the
+// colours of its vertices: the face at a scale where 53 points can be told apart
+std::pair<Mesh, std::vector<render::Rgb>> mesh_part_near(const Mesh& mesh, const std::vector<render::Rgb>& colours,
+                                                        const Eigen::Vector3d& centre, double radius)
+{
+  Mesh part;
+  std::vector<render::Rgb> part_colours;
+  std::vector<Mesh::Vertex_index> copy(mesh.number_of_vertices(), Mesh::null_vertex());
+  auto inside = [&](Mesh::Vertex_index v) { return (internal::to_eigen(mesh.point(v)) - centre).norm() <= radius; };
+  for(auto f : mesh.faces()) {
+    std::vector<Mesh::Vertex_index> corners;
+    bool keep = true;
+    for(auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) keep = keep && inside(v), corners.push_back(v);
+    if(!keep) continue;
+    for(auto& v : corners) {
+      if(copy[v.idx()] == Mesh::null_vertex()) {
+        copy[v.idx()] = part.add_vertex(mesh.point(v));
+        part_colours.push_back(colours[v.idx()]);
+      }
+      v = copy[v.idx()];
+    }
+    part.add_face(corners);  // a face that would make the part non-manifold is left out (null face)
+  }
+  return {std::move(part), std::move(part_colours)};
+}
+
+// landmarks.png: numbered dots on the whole head (front) and on the face at a larger scale
+// (front and right side), and a legend of the numbers; red = detected, orange = placed by the
+// face shape model, the missing ones listed under the legend
+render::Image landmark_picture(const Mesh& mesh, const std::vector<render::Rgb>& colours, const Head_frame& frame,
+                               const Landmark_set& landmarks, const std::string& title)
+{
+  std::vector<render::Labelled_point> numbered;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  std::size_t n_face = 0;
+  for(std::size_t i = 0; i < landmarks.landmarks.size(); ++i) {
+    const Landmark& l = landmarks.landmarks[i];
+    numbered.push_back({l.position, std::to_string(i + 1), l.source == "face_model" ? predicted_colour : detected_colour});
+    if(l.name.find("_ear") == std::string::npos) centre += l.position, ++n_face;
+  }
+  render::Render_options options;
+  options.width = options.height = 600;
+  options.point_radius_pixels = 4;
+  const std::vector<render::View> front{render::front_view(frame.forward, frame.up)};
+  render::Image whole = render::render_views(mesh, colours, front, numbered, options);
+  std::vector<render::Image> panels{whole};
+  if(n_face > 0) {
+    centre /= double(n_face);
+    double reach = 0;
+    for(const auto& l : landmarks.landmarks)
+      if(l.name.find("_ear") == std::string::npos) reach = std::max(reach, (l.position - centre).norm());
+    const auto [part, part_colours] = mesh_part_near(mesh, colours, centre, 1.3 * reach + 1e-9 * frame.scale);
+    std::vector<render::Labelled_point> on_face;  // the ears lie outside the part
+    for(std::size_t i = 0; i < landmarks.landmarks.size(); ++i)
+      if(landmarks.landmarks[i].name.find("_ear") == std::string::npos) on_face.push_back(numbered[i]);
+    if(part.number_of_faces() > 0) {
+      render::Render_options zoomed = options;
+      zoomed.point_radius_pixels = 5;
+      for(const render::View& view : {front[0], render::side_view(frame.forward, frame.up, true)}) {
+        render::Image panel = render::render_views(part, part_colours, {view}, on_face, zoomed);
+        panels.push_back(panel);
+      }
+    }
+  }
+  // the legend, in as many columns as the panels' height needs
+  const int scale = 2, line = 12 * scale;
+  std::vector<std::pair<std::string, render::Rgb>> lines;
+  for(std::size_t i = 0; i < landmarks.landmarks.size(); ++i) {
+    const Landmark& l = landmarks.landmarks[i];
+    lines.emplace_back(std::to_string(i + 1) + " " + l.name, l.source == "face_model" ? predicted_colour : detected_colour);
+  }
+  if(!landmarks.missing.empty()) lines.emplace_back("missing:", render::Rgb{20, 20, 20});
+  for(const auto& m : landmarks.missing) lines.emplace_back("- " + m.name, render::Rgb{90, 90, 90});
+  const int height = whole.height();
+  int column_width = 0;
+  for(const auto& [text, colour] : lines) column_width = std::max(column_width, whole.text_width(text, scale) + 24);
+  const int per_column = std::max(1, (height - 4 * line) / line);
+  const int columns = int((lines.size() + std::size_t(per_column) - 1) / std::size_t(per_column));
+  render::Image legend(std::max(1, columns) * column_width, height);
+  legend.draw_text(10, line / 2, "red: detected", detected_colour, scale);
+  legend.draw_text(10, line / 2 + line, "orange: face model", predicted_colour, scale);
+  for(std::size_t k = 0; k < lines.size(); ++k) {
+    const int col = int(k) / per_column, row = int(k) % per_column;
+    legend.draw_text(10 + col * column_width, 3 * line + row * line, lines[k].first, lines[k].second, scale);
+  }
+  panels.push_back(legend);
+  int total_width = 0;
+  for(const auto& p : panels) total_width += p.width();
+  const int band = 30;
+  render::Image picture(total_width, height + band);
+  picture.draw_text(std::max(2, (total_width - picture.text_width(title, scale)) / 2), 6, title, render::Rgb{20, 20, 20}, scale);
+  int x = 0;
+  for(const auto& p : panels) picture.blit(p, x, band), x += p.width();
+  return picture;
+}
+
 } // namespace
 
 Head_pipeline_result run_head_pipeline(const Mesh& mesh, const Head_pipeline_options& options)
@@ -150,12 +248,7 @@ void write_head_outputs(const std::filesystem::path& output_directory, const std
     write_file_atomically(out / "landmarks.pp", [&](std::ostream& os) { write_landmarks_pp(os, in_file, input_path.filename().string()); },
                           false, {input_path});
     write_file_atomically(out / "landmarks.csv", [&](std::ostream& os) { write_landmarks_csv(os, in_file); }, false, {input_path});
-    std::vector<render::Labelled_point> points;
-    for(const auto& l : in_file.landmarks) points.push_back({l.position, l.name, render::Rgb{220, 30, 30}});
-    render::Render_options landmark_options = render_options;
-    landmark_options.title = "landmarks: " + input_path.filename().string();
-    landmark_options.point_radius_pixels = 4;
-    render::save_png(out / "landmarks.png", render::render_views(mesh, colours, views, points, landmark_options));
+    render::save_png(out / "landmarks.png", landmark_picture(mesh, colours, frame, in_file, "landmarks: " + input_path.filename().string()));
     timings.emplace_back("write_landmarks", seconds_since(start));
   }
 
