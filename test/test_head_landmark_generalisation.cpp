@@ -8,11 +8,14 @@
 #include <CGAL_Head_features/head/landmark_scoring.h>
 #include <CGAL_Head_features/study/analytic_surfaces.h>
 
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -237,4 +240,69 @@ TEST(LandmarkGeneralisation, TurnedScaledAndReorderedCopiesKeepTheirLandmarks)
       }
     }
   }
+}
+
+namespace {
+
+// the copy of `mesh` without the faces whose centroid `removed` holds, in the head's stated
+// canonical coordinates (x right, y forward, z up)
+Mesh without_faces(const Mesh& mesh, const HF::Head_frame& frame, const std::function<bool(const Eigen::Vector3d&)>& removed)
+{
+  std::vector<Mesh::Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  std::vector<std::size_t> index(mesh.number_of_vertices(), std::size_t(-1));
+  for(auto f : mesh.faces()) {
+    std::vector<Mesh::Vertex_index> corners(CGAL::vertices_around_face(mesh.halfedge(f), mesh).begin(),
+                                            CGAL::vertices_around_face(mesh.halfedge(f), mesh).end());
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for(auto v : corners) centroid += HF::internal::to_eigen(mesh.point(v));
+    if(removed(frame.to_canonical(centroid / double(corners.size())))) continue;
+    std::vector<std::size_t> polygon;
+    for(auto v : corners) {
+      if(index[v.idx()] == std::size_t(-1)) index[v.idx()] = points.size(), points.push_back(mesh.point(v));
+      polygon.push_back(index[v.idx()]);
+    }
+    polygons.push_back(polygon);
+  }
+  Mesh cut;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, cut);
+  return cut;
+}
+
+} // namespace
+
+// A bust cut below the chin keeps the landmarks it still shows where the whole head has them.
+TEST(LandmarkGeneralisation, NeckCutBustKeepsItsLandmarks)
+{
+  const auto heads = available_heads();
+  if(heads.empty()) GTEST_SKIP() << "no annotated head";
+  std::size_t kept = 0, total = 0;
+  for(const auto& h : heads) {
+    const Mesh& mesh = mesh_of(h);
+    const HF::Head_frame_options stated = stated_frame(h.stem);
+    std::vector<Eigen::Vector3d> points;
+    for(auto v : mesh.vertices()) points.push_back(HF::internal::to_eigen(mesh.point(v)));
+    const HF::Head_frame frame = HF::head_frame_from_axes(points, *stated.up, *stated.forward);
+    const HF::Landmark_set truth = hf_test::ground_truth(h.stem);
+    const double iod = (truth.find("right_eye_outer")->position - truth.find("left_eye_outer")->position).norm();
+    const double cut_height = frame.to_canonical(truth.find("chin")->position).z() - 0.3 * iod;
+    const Mesh bust = without_faces(mesh, frame, [&](const Eigen::Vector3d& c) { return c.z() < cut_height; });
+    const HF::Head_pipeline_result whole = landmarks_of(mesh, HF::default_face_shape_model());
+    const HF::Head_pipeline_result cut = landmarks_of(bust, HF::default_face_shape_model());
+    ASSERT_TRUE(cut.frame.found) << h.stem;
+    std::size_t head_kept = 0, head_total = 0;
+    for(const auto& l : truth.landmarks) {
+      const HF::Landmark* before = whole.landmarks.find(l.name);
+      if(!before) continue;
+      const HF::Landmark* after = cut.landmarks.find(l.name);
+      ++head_total;
+      head_kept += after && (after->position - before->position).norm() < 0.1 * iod;
+    }
+    std::printf("%-16s neck cut: %zu of %zu landmarks within 10 %% IOD of the whole head's, face score %.2f\n", h.stem.c_str(),
+                head_kept, head_total, cut.face_check.face_score);
+    kept += head_kept;
+    total += head_total;
+  }
+  // the goal is every one; doc/head_pipeline.md lists the heads that miss it
+  EXPECT_GE(double(kept), 0.8 * double(total));
 }
