@@ -25,25 +25,28 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// the frame, areas and midline profile, computed or taken from a regions.ply
+// the frame, areas and midline profile (and with `find_landmarks` the landmarks of `auto`),
+// computed or taken from a regions.ply
 struct Head_steps {
   Head_frame_estimate frame;
   std::vector<std::int32_t> area_of_vertex;
   Face_profile profile;
+  Landmark_set landmarks;
 };
 
-Head_steps head_steps(const Mesh& mesh, const std::optional<std::string>& regions, bool need_profile)
+Head_steps head_steps(const Mesh& mesh, const std::optional<std::string>& regions, bool need_profile, bool find_landmarks = false)
 {
   Head_steps steps;
   if(!regions) {
     Head_pipeline_options options;
-    options.find_landmarks = false;
+    options.find_landmarks = find_landmarks;
     options.find_features = false;
     Head_pipeline_result result = run_head_pipeline(mesh, options);
     if(!result.frame.found) throw Task_failed("no head found: " + result.frame.reason);
     steps.frame = result.frame;
     steps.area_of_vertex = std::move(result.area_of_vertex);
     steps.profile = result.separation.profile;
+    steps.landmarks = std::move(result.landmarks);
     return steps;
   }
   steps.area_of_vertex = read_region_labels(*regions, mesh);
@@ -159,20 +162,11 @@ int run_landmarks(const std::vector<std::string>& raw)
   // inner eye corners 38-41 % IOD against 5-6 %), so they are used only when asked for
   const bool from_features = !feature.empty() || args.has("config") || args.has("area-feature");
   progress.step("areas");
-  Head_steps steps;
-  Landmark_set landmarks;
-  if(!args.get("regions") && !from_features) {
-    // the method of `auto`, its hypotheses and face model included
-    Head_pipeline_options options;
-    options.find_features = false;
-    Head_pipeline_result result = run_head_pipeline(mesh, options);
-    if(!result.frame.found) throw Task_failed("no head found: " + result.frame.reason);
-    steps.frame = result.frame;
-    steps.area_of_vertex = std::move(result.area_of_vertex);
-    steps.profile = result.separation.profile;
-    landmarks = std::move(result.landmarks);
-  } else {
-    steps = head_steps(mesh, args.get("regions"), true);
+  // without regions or features: the method of `auto`, its hypotheses and face model included
+  const bool as_auto = !args.get("regions") && !from_features;
+  Head_steps steps = head_steps(mesh, args.get("regions"), true, as_auto);
+  Landmark_set landmarks = std::move(steps.landmarks);
+  if(!as_auto) {
     if(from_features && feature.empty()) {
       progress.step("features");
       feature = run_area_feature_step(mesh, steps.area_of_vertex, configuration).feature;
