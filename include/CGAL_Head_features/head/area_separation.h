@@ -50,7 +50,7 @@ enum class Area_separation_method {
 struct Area_separation_options {
   Area_separation_method method = Area_separation_method::nose_region;
   /// an ear component's centroid lies farther than this from the symmetry plane (head sizes):
-  /// ears sit at ~0.75, the face parts within 0.3 (measured on mannequin-devil).
+  /// ears sit at ~0.75, the face parts within 0.3 (measured on a sculpted head).
   double ear_min_lateral = 0.5;
   /// the nose half width as a fraction of the nose length (root to tip height): adult noses are
   /// ~35 mm wide and ~50 mm long (Farkas' anthropometric norms), so ~0.35; a little more keeps the alae.
@@ -382,9 +382,9 @@ inline Face_profile find_face_profile(const std::vector<Eigen::Vector3d>& canoni
 
   // the nose base lies above the mouth: an open mouth leaves a gap in the profile, and the deepest
   // point below it is the mouth's inside. The deepest valley instead of the corner behind the front hull
-  // was a dent in a nearly upright upper lip wherever the sampling put it (measured: mannequin-devil's
-  // base 0.52 / 0.47 / 0.34 L below the tip on the input and its Loop and isotropic copies, the corner
-  // lies at ~0.27 L; its subnasale 9.1 -> 6.3 % IOD apart between them, its columella 13.7 -> 2.8).
+  // was a dent in a nearly upright upper lip wherever the sampling put it: on a sculpted head it moved
+  // between finer and coarser copies of the same head, while the corner stays put (measured:
+  // doc/head_pipeline.md).
   const internal::Front_profile below_tip = internal::above_highest_gap(internal::front_profile(canonical, midline, t.z() - 0.7 * L, t.z(), bin));
   profile.nose_base = internal::deepest_behind_front_hull(below_tip, canonical);
   if(profile.nose_base == Face_profile::no_vertex) {

@@ -63,9 +63,8 @@ struct Control_point_options {
   double ear_shape_agreement = 0.05;
   /// the ear top is the highest point of the section y = apex through the plateau's triangles whose
   /// corners lie within this many nose lengths across (x) of the vertex nearest the apex (0: that vertex).
-  /// WaltHead's vertex lay on the helix rim's inner flank 0.1 L from the crest on one sampling; 0.3 L
-  /// medially the section climbs onto mannequin-devil's head at the auricle's attachment. 0.12-0.2 L
-  /// gave the same landmarks on thirteen meshes, 0.08 missed WaltHead's crest, 0.3 took the attachment.
+  /// On a head with hair the vertex nearest the apex can lie on the helix rim's inner flank, short of the crest;
+  /// too far medially the section climbs onto the head at the auricle's attachment (measured: doc/head_pipeline.md).
   double ear_top_crest_reach = 0.15;
 };
 
@@ -222,8 +221,8 @@ std::array<std::size_t, 2> commissures_beyond_rim(const TriangleMesh& tm, const 
         if(seen[w] || std::abs(canonical[w].z() - start.z()) > 0.1 * L || beyond > reach * L) continue;
         seen[w] = 1;
         reached.push_back(w);
-        // the lip line runs on about level; a crease falling away from it is the cheek's (the smooth,
-        // coarse sfm_reference has one at its commissures, 50 degrees down)
+        // the lip line runs on about level; a crease falling away from it is the cheek's (a smooth,
+        // coarse face-only mesh can have one at its commissures, falling steeply down)
         if(beyond > sign * (canonical[ends[side]].x() - start.x()) && std::abs(canonical[w].z() - start.z()) <= 0.5 * beyond) ends[side] = w;
       }
   }
@@ -580,7 +579,7 @@ Landmark_set find_control_points(const TriangleMesh& tm, const Head_frame& frame
           for(std::size_t i : shape.part) nearest = std::min(nearest, (canonical[i] - canonical[v]).squaredNorm());
           return std::sqrt(nearest) > options.ear_shape_agreement * profile.nose_length;
         };
-        // each end is checked on its own: on mannequin-devil's coarse copies the area's bottom strays onto
+        // each end is checked on its own: on coarse copies of a sculpted head the area's bottom strays onto
         // the jaw while its top is on the helix, and the part's top lies on the head side above it
         if(top == Face_profile::no_vertex) {
           top = shape.top, bottom = shape.bottom, top_candidates = shape.part;

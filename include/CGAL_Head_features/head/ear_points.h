@@ -50,9 +50,9 @@ struct Ear_point_options {
   double max_lobe_behind_top = 0.15;
   /// the top is the apex, seen from the side, of a parabola fitted to the vertices within this many
   /// nose lengths of the highest one (`internal::apex_of_extreme()`); 0 takes that vertex itself.
-  /// The helix top is a flat arc: its highest vertex moved by up to 16 % IOD along it between
-  /// resolutions of mannequin-devil (3 % with the apex). The lobe bottom keeps its lowest vertex:
-  /// the apex there moved WaltHead's right one from 4.1 to 7.4 % IOD off the ground truth.
+  /// The helix top is a flat arc: its highest vertex moves along it with the sampling, the apex much
+  /// less. The lobe bottom keeps its lowest vertex: on a head with hair the apex there took it farther
+  /// off the ground truth (measured: doc/head_pipeline.md).
   double extreme_plateau = 0.1;
 };
 

@@ -36,36 +36,33 @@ struct Eye_fissure_options {
   double window_below_root = 0.6;    ///< ... down to this far below it
   double window_depth = 1.2;         ///< ... and at most this far behind the nose tip
   /// a crease vertex has k2 <= -crease_factor x the window's mean |H| (measured: 1.5 keeps the
-  /// fissure of mannequin-devil and sfm_reference whole without merging it with the brow).
+  /// fissure of a sculpted head and of a smooth face-only mesh whole without merging it with the brow).
   double crease_factor = 1.5;
   /// the search starts at this factor and lowers it by `crease_factor_step` down to `crease_factor`,
   /// so the fissure is the most concave plausible crease: a low factor lets the crease run on past the
-  /// outer canthus on the sculpted mannequin-devil (measured: its right outer corner 8.4 % IOD at 1.5,
-  /// 4.7 % at 3; the smooth sfm_reference has a plausible crease only at 1.5).
+  /// outer canthus on a sculpted head, while a smooth face-only mesh may have a plausible crease only at
+  /// the lowest factor (measured: doc/head_pipeline.md).
   double strongest_crease_factor = 3.0;
   double crease_factor_step = 0.5;
   /// a factor's crease is only taken when it spans at least this share of the widest plausible crease
-  /// at any factor: on a coarse mesh the strongest factor can keep a fragment of the fissure (measured:
-  /// on mannequin-devil's 1.5x coarser isotropic copy 0.45-0.48 L at factor 3, 0.81-0.97 L at the
-  /// weaker ones), while running on past the canthus widens the crease by less than a tenth (0.78 ->
-  /// 0.84 L on the input's right eye).
+  /// at any factor: on a coarse mesh the strongest factor can keep a fragment of the fissure, about half
+  /// of it, while running on past the canthus widens the crease by less than a tenth (measured:
+  /// doc/head_pipeline.md).
   double min_share_of_widest = 0.75;
   double link_distance = 0.15;       ///< crease vertices closer than this belong to one crease
   /// the corners are the lateral ends of the crease vertices within this height of the crease's
   /// median height (weighted by -k2): half the open eye's fissure height (Farkas: ~10 mm, 0.2 L).
-  /// On a coarse face the crease also covers the nose's side wall below the inner canthus. Measured on
-  /// sfm_reference's inner corners: 11.5 % IOD with no band, 10.4 at 0.12-0.2, 0.0 at 0.08-0.1, 5.8 at
-  /// 0.06; mannequin-devil's corners are the same from 0.08 up. The canthal tilt, ~5 degrees, raises
-  /// the ends of a 0.6 L fissure only ~0.03 L.
+  /// On a coarse face the crease also covers the nose's side wall below the inner canthus: on a smooth
+  /// face-only mesh a wider band takes it for the inner corner, a narrower one misses the corner
+  /// (measured: doc/head_pipeline.md). The canthal tilt, ~5 degrees, raises the ends of a 0.6 L fissure
+  /// only ~0.03 L.
   double band_half_width = 0.1;
   /// the inner corner is the band's crease vertex that minimises its distance from the midline plus
   /// this times its height from the crease's median height: medially the crease can run on down the
   /// nose's side wall, steeper than 1 / 0.15 (about 81 degrees), and the corner is where the fissure
-  /// turns into it, not where that run leaves the band. Measured: with 0 (the vertex nearest the
-  /// midline) mannequin-devil's Loop-twice copy's right inner corner lay on that run at the band's
-  /// lower edge, 0.38 units below its input's; at 0.12-0.15 it is the turn, 0.19 units higher, and
-  /// none of the other twelve meshes measured moves; 0.1 leaves it on the run; at 0.2 the input's
-  /// left inner corner moves 0.28 units and the input's median error goes 4.97 -> 5.03 % IOD.
+  /// turns into it, not where that run leaves the band. With 0 (the vertex nearest the midline) the
+  /// inner corner on a finer copy of a sculpted head lay on that run at the band's lower edge; a smaller
+  /// weight leaves it there, a larger one moves the corners of other heads (measured: doc/head_pipeline.md).
   double inner_corner_height_weight = 0.15;
   double min_length = 0.35;          ///< a plausible fissure spans at least this laterally ...
   double max_length = 1.2;           ///< ... and at most this
@@ -140,8 +137,8 @@ Eigen::Vector3d farthest_threshold_crossing(const TriangleMesh& tm, typename boo
 /// crease spans at least `min_share_of_widest` of the widest at any f wins, unless a weaker f's
 /// widest plausible crease lies higher, its ends' mean height more than `band_half_width` L above
 /// the taken one's: then that one is taken (the fold below the lower lid
-/// is concave too; on mannequin-devil's 2.25x coarser isotropic copy it is the more concave one,
-/// and the right outer corner was 15.3 % IOD off the ground truth, 6.0 with this rule).
+/// is concave too; on a coarse copy of a sculpted head it is the more concave one, and the outer corner
+/// then lay far off the ground truth).
 /// The corners are the crease vertices closest to (inner; `inner_corner_height_weight`) and farthest
 /// from (outer) the midline among those within `band_half_width` L of the crease's concavity-weighted
 /// median height; the outer corner's position is where k2, linear along the edges, crosses the
@@ -279,9 +276,9 @@ Eye_fissure find_eye_fissure(const TriangleMesh& tm, const std::vector<Eigen::Ve
   if(fissure.found()) {
     // with k2 linear along an edge the crease ends where k2 crosses the threshold, between its last
     // vertex and a neighbour outside it, so that the outer corner does not stop up to an edge short
-    // with the sampling (measured: mannequin-devil's outer corners 9.6 / 10.4 -> 7.2 / 5.3 % IOD apart
-    // between resolutions). Medially the crease runs on down the nose's side wall, and the same step
-    // took sfm_reference's inner corners 0.0 -> 4.0 % off the ground truth: the inner one stays a vertex.
+    // with the sampling (measured: doc/head_pipeline.md). Medially the crease runs on down the nose's
+    // side wall, and the same step took the inner corners of a smooth face-only mesh off the ground
+    // truth: the inner one stays a vertex.
     fissure.inner_point = canonical[fissure.inner];
     const auto outer = window_vertex[std::size_t(std::find(window.begin(), window.end(), fissure.outer) - window.begin())];
     fissure.outer_point = internal::farthest_threshold_crossing(tm, outer, canonical, min_curvature_of_vertex, fissure_threshold, lateral);

@@ -54,8 +54,8 @@ inline const char* area_mode_name(Area_mode mode)
 struct Important_area_options {
   Area_mode mode = Area_mode::automatic;
   /// the share of vertices the seed's average threshold may keep before `automatic` calls the
-  /// head "detailed": on the seed-like sculpted head (mannequin-devil) it keeps 14 %; on a scan
-  /// with hair and wrinkles (WaltHead) 37 %, and the areas then merge into one component.
+  /// head "detailed": a seed-like sculpted head stays well below it; a scan with hair and wrinkles
+  /// lies far above it, and the areas then merge into one component (measured: doc/head_pipeline.md).
   double seed_max_share = 0.25;
   /// the share of vertices the detailed threshold keeps (what the seed's average keeps on the
   /// seed-like head, 14 %, rounded up).
@@ -64,37 +64,36 @@ struct Important_area_options {
   /// The averaging turns single-vertex spikes of fine detail (hair strands, wrinkles) into low
   /// values, while feature-scale curvature (eyes, ears, lips) survives it.
   unsigned detailed_smoothing_rings = 0;
-  /// the radius of that averaging as a fraction of `head_scale`: the 2 rings it was tuned with on
-  /// WaltHead (8k vertices, mean edge 0.050 head sizes), so that a finer copy of the head averages
+  /// the radius of that averaging as a fraction of `head_scale`: the 2 rings it was tuned with on a
+  /// head with hair (mean edge 0.050 head sizes), so that a finer copy of the head averages
   /// over the same surface patch rather than over a smaller one.
   double detailed_smoothing_radius = 0.10;
   /// whether the detailed share is a share of the surface area rather than of the vertices. Off:
-  /// on WaltHead's uneven 8k input it merged all areas into one component.
+  /// on an unevenly sampled head with hair it merged all areas into one component.
   bool share_of_area = false;
   Area_neighbourhood neighbourhood = Area_neighbourhood::automatic;
   /// an explicit k for the close/open/close steps; 0 derives it from `neighbourhood`.
   unsigned k = 0;
   /// the radius of `Area_neighbourhood::radius`, as a fraction of `head_scale`: what the seed's
-  /// k = 5 means on its 13k-vertex head (5 mean edges = 0.166 head sizes on mannequin-devil.off),
-  /// so both rules agree where the seed tested its table. Measured on the three resolutions of
-  /// mannequin-devil and WaltHead: 0.15 (k = 3 on the 6.9k copy) finds "ears" 1-1.8 IOD away from
-  /// the real ones; the 0.25 that WaltHead's k = 5 means merges the areas of its 32k copy (k = 10).
+  /// k = 5 means on the sculpted head it was tested on (5 mean edges = 0.166 head sizes), so both
+  /// rules agree where the seed tested its table. A smaller radius finds "ears" away from the real ones
+  /// on a coarser copy; a larger one merges the areas of a finer copy of a head with hair (measured:
+  /// doc/head_pipeline.md).
   double radius = 0.17;
   /// with the radius rule, `automatic` in its seed mode keeps this share of the surface instead of the
   /// vertices at or above their average, which depends on where the mesh is finer (0, or the mode
-  /// `seed` asked for explicitly, keeps the average): on
-  /// mannequin-devil the average keeps 14 % of the vertices but 2.4 % of the surface as read, 1.3 % on
-  /// its Loop copy and 22 % on its isotropic copy. Measured (median over the ground truth): the
-  /// isotropic copy 8.2 % with the average, 6.9 % with shares of 0.06-0.15; the Loop copy's share
-  /// under 10 % IOD rises from 88 to 92 % for 0.03-0.10. 0.08 lies inside both ranges.
+  /// `seed` asked for explicitly, keeps the average): on a sculpted head whose small triangles sit on
+  /// its detail the average keeps a far smaller share of the surface than of the vertices, and one that
+  /// changes from copy to copy. 0.08 lies inside the ranges of shares that did best on its finer and
+  /// coarser copies (measured: doc/head_pipeline.md).
   double radius_surface_share = 0.08;
   /// vertex counts where `automatic` keeps the seed's table: its k = 5 row, the only one whose
   /// radius agrees with the 0.17 head sizes above (5 rings of 0.033-0.050 head sizes on the 8k-13k
   /// sample heads; the table's 10 and 15 rings at 1.2x and 1.5x finer edges reach 1.6-2x farther).
   /// Below it, a 13k head remeshed to 6.9k kept k = 5 with 1.4x longer edges and its areas merged.
-  /// Inside it the table is kept only when its areas form more than one component: the seed's average
-  /// keeps 22 % of the vertices and of the surface of mannequin-devil's 10k isotropic copy (14 % and
-  /// 2.4 % as read), and the whole head merged into one.
+  /// Inside it the table is kept only when its areas form more than one component: on an evenly
+  /// remeshed copy of a sculpted head the seed's average keeps a larger share, and the whole head merged
+  /// into one.
   std::size_t seed_range_min = 8000, seed_range_max = 13000;
   /// the seed's final dilation; the user may turn it off or choose its k (0: the same k).
   bool final_dilation = true;
@@ -267,9 +266,8 @@ Important_area_report detect_important_areas(const TriangleMesh& tm, VertexCurva
   report.n_evaluated = evaluate_quantity(tm, curvatures, options.quantity, values);
   if(report.n_evaluated == 0) throw Invalid_input("detect_important_areas: no vertex has a valid curvature estimate");
   // the average stays a vertex average even where it depends on the sampling: weighted by area
-  // (the surface mean), it kept over 25 % of mannequin-devil.off (the vertex average: 14 %), whose
-  // small triangles sit on its sculpted detail, and the head turned "detailed" with no eye, nose or
-  // ear area left
+  // (the surface mean), it kept far more of a sculpted head whose small triangles sit on its detail,
+  // and the head turned "detailed" with no eye, nose or ear area left
   report.threshold = average_of_finite(tm, values);
   report.n_thresholded = select_vertices(tm, values, Threshold::average(), selection);
   report.seed_share = double(report.n_thresholded) / double(report.n_evaluated);

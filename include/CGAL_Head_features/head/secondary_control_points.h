@@ -70,9 +70,9 @@ struct Secondary_control_point_options {
   double nostril_max_lateral = 0.5;
   /// the canon holds within about a quarter (Farkas, Hreczko, Kolar and Munro 1985), and the feature vertex
   /// farthest lateral plus down lies on the alar crease beyond the alar base: one up to this multiple of
-  /// the half width out is still taken for the nostril. On mannequin-devil's copies it lies 1.24-1.5 times
-  /// out, so that 1.25 sent some of them to the alar-base fallback below, a nostril 4.7-7.3 % IOD off the
-  /// ground truth instead of 2.5-3.1; 1.5-2 gave the same landmarks on thirteen meshes.
+  /// the half width out is still taken for the nostril. On copies of a sculpted head it lies up to 1.5 times
+  /// out, and a smaller tolerance sent some of them to the alar-base fallback below, a nostril farther off
+  /// the ground truth (measured: doc/head_pipeline.md).
   double nostril_lateral_tolerance = 1.5;
   /// a nostril point lies at least this share of the nose's half width (above) from the midline: the
   /// nostril's lateral end is beyond the columella and the nostril's inner half; the annotated
@@ -794,8 +794,8 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
         if(dip != across.front.size()) {
           // the groove's bottom: its deepest profile point within a bin of the dip's. A closed mouth's
           // groove is narrower than a bin where the upper lip overhangs: its bins' fronts lie on the
-          // overhang's underside, and the parabola through them put the mannequin's stomion at t = 3/4
-          // on the lower lip 0.09 mouth widths below the groove on the input and at it on the Loop copy
+          // overhang's underside, and the parabola through them put a sculpted head's stomion on the
+          // lower lip below the groove on one sampling and at it on another
           const double low = across.z0 + (double(dip) - 1) * across.bin, high = across.z0 + (double(dip) + 2) * across.bin;
           std::size_t deepest = none;
           for(std::size_t k : in_plane)
@@ -817,14 +817,14 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       // middle plane (t = 1/2) and where higher, the subnasale. The upper lips of the sample heads are
       // nearly upright, so their most forward vertex was any of several along them; and stopping at
       // the deepest dip (the superior labial sulcus) took sampling noise where the profile ends at the
-      // sulcus, which is the mannequin's nose base: a dip of 0.03 mouth widths on its Loop copy. The
-      // chord does not start at the rim of an open mouth: WaltHead's lip curls into the mouth, its rim
-      // 0.2 mouth widths behind the lip's front, and the chord from there was steep enough to take the
-      // curl, which each Loop step rounded lower. Nor does the middle one end at the nose base alone:
-      // WaltHead's (a shallow dip on its upper lip) lies on the vermilion's upper slope on the input,
-      // above the sulcus on its copies. The subnasale is the midline's corner: up to its height the
-      // side planes' points climbed 0.8 and 1.2 units above the input's on WaltHead's same-edge and
-      // 1.5x coarser copies.
+      // sulcus, which is a sculpted head's nose base: a shallow dip on a finer copy. The chord does not
+      // start at the rim of an open mouth: where the lip curls inward, the rim lies well behind the
+      // lip's front, and the chord from there was steep enough to take the curl, which each refinement
+      // rounded lower. Nor does the middle one end at the nose base alone: on an open mouth whose lip
+      // curls inward it can be a shallow dip on the upper lip, on the vermilion's upper slope on one
+      // sampling, above the sulcus on another. The subnasale is the midline's corner: up to its height
+      // the side planes' points climbed above the input's on other samplings of the same head
+      // (measured: doc/head_pipeline.md).
       auto upper_vermilion = [&](const std::vector<std::size_t>& front) {
         const auto filled = [](std::size_t f) { return f != none; };
         const auto first = std::find_if(front.begin(), front.end(), filled);
@@ -901,7 +901,8 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     } else {
       // the columella half way down to the subnasale (not to the nose base, which a level underside
       // hides). The underside can run almost level there, where a cut at one height is ill-conditioned
-      // (WaltHead's goes 4 mm back over 0.3 mm of height): the frontmost vertex within half an edge of it
+      // (on a scan it can run several mm back over a fraction of a mm of height): the frontmost vertex
+      // within half an edge of it
       std::size_t columella = none;
       const double z = 0.5 * (profile.tip.z() + subnasale.point.z()), half = std::max(0.5 * m.mean_edge, 0.005 * frame.scale);
       for(std::size_t i = 0; i < n; ++i)
@@ -939,7 +940,7 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       std::size_t best = none;
       double best_score = -std::numeric_limits<double>::infinity();
       // a nostril hole on this side: its rim's vertex farthest lateral plus down. Its rim may reach a
-      // little above the tip's height or within the columella's reach (WaltHead's nostrils lie level
+      // little above the tip's height or within the columella's reach (a scan's nostrils can lie level
       // with its tip, and a remesh leaves three-vertex holes), so the window below is not applied.
       for(std::size_t i : nostril_rims)
         if(sign * (c[i].x() - profile.tip.x()) > 0)
@@ -1039,7 +1040,7 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
     add(side + "_ear_upper_back", farthest_back(c[top].z() - quarter, c[top].z()), head_area_name(ear), "no ear feature vertex in the top quarter");
     // the lower back as the auricle's outline, not as a feature vertex: behind the lobe the
     // cephaloauricular sulcus is a crease as strong as the helix rim, and the feature vertex farthest
-    // back jumped between the rim and the head behind it (14 % IOD between WaltHead's resolutions);
+    // back jumped from the rim to the head behind it from one resolution of a head with hair to the next;
     // the outline at half the area's largest protrusion follows the rim wherever the sampling is
     double peak = 0;
     if(!shape.protrusion.empty())
@@ -1056,7 +1057,7 @@ void find_secondary_control_points(const TriangleMesh& tm, const Head_frame& fra
       add(side + "_ear_lower_back", farthest_back(c[bottom].z(), c[bottom].z() + quarter), head_area_name(ear), "no ear feature vertex in the bottom quarter");
     }
     // seen from the side, not as the area's point nearest the midpoint: the area's extent changes with
-    // the sampling (WaltHead's merges with the hair), and its nearest point moved up to 16.6 % IOD
+    // the sampling (on a head with hair it merges with the hair), and its nearest point moved with it
     // between resolutions; the area vertex nearest the midpoint where the line meets no triangle
     const Eigen::Vector3d midpoint = 0.5 * (c[top] + c[bottom]);
     internal::Surface_hit middle = internal::outermost_point_on_lateral_line(m, ear == right_ear ? 1 : -1, midpoint.y(), midpoint.z());
