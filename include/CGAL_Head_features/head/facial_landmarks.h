@@ -40,9 +40,11 @@ struct Facial_landmark_options {
   /// the landmark constellation the detections are checked against (empty: no check, no face score).
   Face_shape_model face_model = default_face_shape_model();
   Face_model_check_options face_check;
-  /// besides the first frame and profile, also score the estimated frame upside down (up and
-  /// right negated) and the nose root within each of `root_reaches` head sizes above the tip, as
-  /// the profile's deepest valley and as its corner. A hypothesis replaces the one kept so far
+  /// besides the first frame and profile, also score the estimated frame's alternatives (other
+  /// protruding midline points as the nose tip, `Head_frame_estimate::alternatives`), each of
+  /// them and the estimated frame also upside down (up and right negated), and in each frame the
+  /// nose root within each of `root_reaches` head sizes above the tip, as the profile's deepest
+  /// valley and as its corner. A hypothesis replaces the one kept so far
   /// when its face score is higher by more than `hypothesis_margin`, so the first hypotheses (the
   /// estimated frame and the default profile come first) win near-ties: among hypotheses that
   /// explain the face equally well the simplest is kept, rather than the one whose residuals
@@ -54,8 +56,8 @@ struct Facial_landmark_options {
   std::vector<double> root_reaches{0.45, 0.3, 0.2};
   /// ... and each of these multiples of the head size (the RMS radius of the whole mesh) as the
   /// length every head proportion is a multiple of: shoulders, a bust's base or a crown make the
-  /// mesh larger than the head. Empty by default: on the annotated heads {0.7, 0.5} changed no
-  /// head's result once the nose-root hypotheses run (doc/head_pipeline.md, "Rules kept and dropped").
+  /// mesh larger than the head. Empty by default: on the annotated heads {0.7, 0.5} improved no
+  /// head once the nose-root hypotheses run (doc/head_pipeline.md, "Generalisation").
   std::vector<double> head_size_factors;
 };
 
