@@ -214,6 +214,10 @@ Facial_landmark_result detect_facial_landmarks(const TriangleMesh& tm, const Fac
   run_areas(result, estimated_frame.scale);
   run_hypothesis(result, estimated_frame, result.nose_tip_vertex, options.separation);
   if(!options.try_hypotheses || !options.find_landmarks || options.face_model.empty()) return result;
+  // a face score can reach 1 at most, so once the kept one is within the margin of it no other
+  // hypothesis can replace it
+  const auto settled = [&] { return result.face_check.face_score + options.hypothesis_margin >= 1; };
+  if(settled()) return result;
 
   // the frames: the estimated one, the other protruding midline points as nose tips, each also
   // upside down (an estimated frame only: a stated one is the user's)
@@ -278,6 +282,7 @@ Facial_landmark_result detect_facial_landmarks(const TriangleMesh& tm, const Fac
         if(std::find(tried.begin(), tried.end(), profile.nose_root) != tried.end()) continue;
         tried.push_back(profile.nose_root);
         if(factor == 1.0 && fi == 0 && ri == 0) continue;  // the first hypothesis, run above
+        if(settled()) return result;
         Facial_landmark_result other = sized;
         other.timings.clear();
         run_hypothesis(other, f, frames[fi].tip, separation);
