@@ -102,13 +102,14 @@ std::pair<Mesh, std::vector<render::Rgb>> mesh_part_near(const Mesh& mesh, const
 render::Image landmark_picture(const Mesh& mesh, const std::vector<render::Rgb>& colours, const Head_frame& frame,
                                const Landmark_set& landmarks, const std::string& title)
 {
-  std::vector<render::Labelled_point> numbered;
+  // the enlarged face leaves the ears out
+  std::vector<render::Labelled_point> numbered, on_face;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  std::size_t n_face = 0;
   for(std::size_t i = 0; i < landmarks.landmarks.size(); ++i) {
     const Landmark& l = landmarks.landmarks[i];
     numbered.push_back({l.position, std::to_string(i + 1), l.source == "face_model" ? predicted_colour : detected_colour});
-    if(l.name.find("_ear") == std::string::npos) centre += l.position, ++n_face;
+    const std::string unit = anatomical_unit_of(l.name);
+    if(unit != "right_ear" && unit != "left_ear") centre += l.position, on_face.push_back(numbered.back());
   }
   render::Render_options options;
   options.width = options.height = 600;
@@ -116,22 +117,16 @@ render::Image landmark_picture(const Mesh& mesh, const std::vector<render::Rgb>&
   const std::vector<render::View> front{render::front_view(frame.forward, frame.up)};
   render::Image whole = render::render_views(mesh, colours, front, numbered, options);
   std::vector<render::Image> panels{whole};
-  if(n_face > 0) {
-    centre /= double(n_face);
+  if(!on_face.empty()) {
+    centre /= double(on_face.size());
     double reach = 0;
-    for(const auto& l : landmarks.landmarks)
-      if(l.name.find("_ear") == std::string::npos) reach = std::max(reach, (l.position - centre).norm());
+    for(const auto& p : on_face) reach = std::max(reach, (p.position - centre).norm());
     const auto [part, part_colours] = mesh_part_near(mesh, colours, centre, 1.3 * reach + 1e-9 * frame.scale);
-    std::vector<render::Labelled_point> on_face;  // the ears lie outside the part
-    for(std::size_t i = 0; i < landmarks.landmarks.size(); ++i)
-      if(landmarks.landmarks[i].name.find("_ear") == std::string::npos) on_face.push_back(numbered[i]);
     if(part.number_of_faces() > 0) {
       render::Render_options zoomed = options;
       zoomed.point_radius_pixels = 5;
-      for(const render::View& view : {front[0], render::side_view(frame.forward, frame.up, true)}) {
-        render::Image panel = render::render_views(part, part_colours, {view}, on_face, zoomed);
-        panels.push_back(panel);
-      }
+      for(const render::View& view : {front[0], render::side_view(frame.forward, frame.up, true)})
+        panels.push_back(render::render_views(part, part_colours, {view}, on_face, zoomed));
     }
   }
   // the legend, in as many columns as the panels' height needs

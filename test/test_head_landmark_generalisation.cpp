@@ -47,14 +47,6 @@ std::vector<Annotated_head> annotated_heads()
 
 bool available(const Annotated_head& h) { return fs::exists(h.mesh) && hf_test::ground_truth_present(h.stem); }
 
-HF::Json_value ground_truth_document(const std::string& stem)
-{
-  std::ifstream in(hf_test::ground_truth_path(stem), std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return HF::parse_json(text.str());
-}
-
 const Mesh& mesh_of(const Annotated_head& h)
 {
   static std::map<std::string, Mesh> meshes;
@@ -89,8 +81,7 @@ std::vector<double> errors_of(const std::string& stem, const HF::Landmark_set& p
 double median(std::vector<double> v)
 {
   std::sort(v.begin(), v.end());
-  return v.empty() ? std::numeric_limits<double>::quiet_NaN()
-                   : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  return HF::internal::median_of_sorted(v);
 }
 
 double share_below(const std::vector<double>& v, double bound)
@@ -109,7 +100,7 @@ std::vector<Annotated_head> available_heads()
 // the frame an annotated head states ("frame": {"up", "forward"})
 HF::Head_frame_options stated_frame(const std::string& stem, const Eigen::Matrix3d& turn = Eigen::Matrix3d::Identity())
 {
-  const HF::Json_value document = ground_truth_document(stem);
+  const HF::Json_value document = hf_test::ground_truth_document(stem);
   const HF::Json_value* frame = document.member("frame");
   HF::Head_frame_options options;
   options.up = turn * HF::parse_axis(frame->member("up")->string);
@@ -139,7 +130,7 @@ TEST(LandmarkGeneralisation, LeaveOneHeadOutPooledMedianWithinSevenPercentIod)
     std::vector<HF::Landmark_set> examples;
     for(const auto& h : annotated_heads())
       if(h.stem != held_out.stem && hf_test::ground_truth_present(h.stem))
-        examples.push_back(HF::annotated_head_in_canonical_coordinates(ground_truth_document(h.stem)));
+        examples.push_back(HF::annotated_head_in_canonical_coordinates(hf_test::ground_truth_document(h.stem)));
     const HF::Face_shape_model model = HF::build_face_shape_model(examples);
     const HF::Head_pipeline_result result = landmarks_of(mesh_of(held_out), model);
     ASSERT_TRUE(result.frame.found) << held_out.stem;

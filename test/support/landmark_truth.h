@@ -23,12 +23,18 @@ inline std::filesystem::path ground_truth_path(const std::string& stem)
 
 inline bool ground_truth_present(const std::string& stem) { return std::filesystem::exists(ground_truth_path(stem)); }
 
-inline CGAL_Head_features::Landmark_set ground_truth(const std::string& stem)
+// the whole ground-truth document (landmarks, frame, notes)
+inline CGAL_Head_features::Json_value ground_truth_document(const std::string& stem)
 {
   std::ifstream in(ground_truth_path(stem), std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
-  return CGAL_Head_features::landmarks_from_json(CGAL_Head_features::parse_json(text.str()));
+  return CGAL_Head_features::parse_json(text.str());
+}
+
+inline CGAL_Head_features::Landmark_set ground_truth(const std::string& stem)
+{
+  return CGAL_Head_features::landmarks_from_json(ground_truth_document(stem));
 }
 
 // the error of `name` in IOD, infinite when it is missing (so that any bound fails)

@@ -11,8 +11,9 @@
 namespace CGAL_Head_features {
 
 /// \ingroup HF_head
-/// the built-in `Face_shape_model` (5 annotated heads: a cartoon head, a sculpted mannequin, a
-/// statistical mean face, a statue and a head scan), canonical coordinates with IOD 1.
+/// the built-in `Face_shape_model`: a point distribution model (Cootes et al. 1995) of 5
+/// annotated heads of different kinds, canonical coordinates with IOD 1; which heads they are is
+/// in doc/head_pipeline.md.
 inline const Face_shape_model& default_face_shape_model()
 {
   static const Face_shape_model model = [] {

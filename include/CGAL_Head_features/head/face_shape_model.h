@@ -12,14 +12,15 @@
 // such, and the share of detections that fit is a measure of how face-like the whole set is.
 
 #include <CGAL_Head_features/exceptions.h>
+#include <CGAL_Head_features/head/head_frame.h>
 #include <CGAL_Head_features/head/landmarks.h>
 
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <ostream>
-#include <cmath>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -121,7 +122,7 @@ struct Similarity_3 {
 namespace internal {
 
 /// the weighted least-squares similarity taking `from` to `to` (Umeyama 1991, no reflection);
-/// `valid` false when the points are (nearly) collinear or coincide.
+/// false when the points are (nearly) collinear or coincide.
 inline bool fit_similarity(const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to,
                            const std::vector<double>& weight, Similarity_3& out)
 {
@@ -174,8 +175,8 @@ inline Face_shape_model build_face_shape_model(const std::vector<Landmark_set>& 
                                                const Face_shape_model_options& options = {})
 {
   std::vector<std::string> names;
-  std::vector<std::vector<Eigen::Vector3d>> pts;  // per example, per name (NaN = absent)
-  std::vector<std::vector<char>> has;
+  std::vector<std::vector<Eigen::Vector3d>> pts;  // per example, per name
+  std::vector<std::vector<char>> has;             // ... and whether the example holds it
   std::vector<const Landmark_set*> usable;
   for(const auto& e : examples)
     if(std::isfinite(internal::outer_eye_distance(e)) && internal::outer_eye_distance(e) > 0) usable.push_back(&e);
@@ -440,16 +441,13 @@ inline Landmark_set annotated_head_in_canonical_coordinates(const Json_value& do
   const Json_value* forward = frame ? frame->member("forward") : nullptr;
   if(!up || !forward || up->type != Json_value::Type::string || forward->type != Json_value::Type::string)
     throw Invalid_input("annotated head: no \"frame\" with \"up\" and \"forward\" axes");
-  auto axis = [](const std::string& text) {
-    if(text.size() == 2 && (text[0] == '+' || text[0] == '-') && text[1] >= 'x' && text[1] <= 'z')
-      return Eigen::Vector3d((text[0] == '-' ? -1.0 : 1.0) * Eigen::Vector3d::Unit(text[1] - 'x'));
-    throw Invalid_input("annotated head: axis '" + text + "' is not one of +x, -x, +y, -y, +z, -z");
-  };
-  const Eigen::Vector3d u = axis(up->string), f = axis(forward->string);
-  if(std::abs(u.dot(f)) > 0.5) throw Invalid_input("annotated head: up and forward are the same axis");
-  const Eigen::Vector3d r = f.cross(u);
+  Head_frame axes;  // at the origin, unit scale: canonical coordinates are then the axes' components
+  axes.up = parse_axis(up->string);
+  axes.forward = parse_axis(forward->string);
+  if(std::abs(axes.up.dot(axes.forward)) > 0.5) throw Invalid_input("annotated head: up and forward are the same axis");
+  axes.right = axes.forward.cross(axes.up);
   Landmark_set set = landmarks_from_json(document);
-  for(auto& l : set.landmarks) l.position = Eigen::Vector3d(l.position.dot(r), l.position.dot(f), l.position.dot(u));
+  for(auto& l : set.landmarks) l.position = axes.to_canonical(l.position);
   return set;
 }
 

@@ -170,49 +170,71 @@ Facial_landmark_result detect_facial_landmarks(const TriangleMesh& tm, const Fac
   compute_meyer_curvatures(tm, curvatures, Meyer_options{}, np);
   result.timings.emplace_back("curvature", seconds_since(start));
 
-  std::vector<double> mean_curvature(n, std::numeric_limits<double>::quiet_NaN());
-  for(auto v : vertices(tm))
-    if(const Curvature_estimate<GT> e = get(curvatures, v); e.is_valid()) mean_curvature[get(index, v)] = CGAL::to_double(e.mean);
+  std::vector<double>& mean_curvature = result.mean_curvature;
+  mean_curvature.assign(n, std::numeric_limits<double>::quiet_NaN());
+  result.evaluation.assign(n, std::numeric_limits<double>::quiet_NaN());
+  for(auto v : vertices(tm)) {
+    const Curvature_estimate<GT> e = get(curvatures, v);
+    if(e.is_valid()) mean_curvature[get(index, v)] = CGAL::to_double(e.mean);
+    result.evaluation[get(index, v)] = quantity_value(e, options.areas.quantity);
+  }
 
   // the important areas depend on the head size; everything after them also on the frame and on
   // the nose root's place: each hypothesis runs from here
   auto selected = get(CGAL::dynamic_vertex_property_t<std::uint8_t>(), tm);
   auto areas = get(CGAL::dynamic_vertex_property_t<std::int32_t>(), tm);
-  auto run_areas = [&](Facial_landmark_result& r, double head_size) {
-    const auto t0 = Clock::now();
-    for(auto v : vertices(tm)) put(selected, v, std::uint8_t(0));
-    r.areas = detect_important_areas(tm, curvatures, head_size, selected, options.areas, np);
-    r.selected.resize(n);
-    r.evaluation.assign(n, std::numeric_limits<double>::quiet_NaN());
-    for(auto v : vertices(tm)) {
-      const std::size_t i = get(index, v);
-      r.selected[i] = get(selected, v);
-      r.evaluation[i] = quantity_value(get(curvatures, v), options.areas.quantity);
-    }
-    r.timings.emplace_back("important_areas", seconds_since(t0));
+  struct Sized_areas {  // the important areas at one head size
+    Important_area_report report;
+    std::vector<std::uint8_t> selected;
   };
-  // `selected` must hold `r.selected` (the areas of the hypothesis' head size)
-  auto run_hypothesis = [&](Facial_landmark_result& r, const Head_frame& f, std::size_t tip, const Area_separation_options& separation) {
+  auto run_areas = [&](double head_size, const std::string& timing_suffix) {
+    const auto t0 = Clock::now();
+    Sized_areas sized;
+    for(auto v : vertices(tm)) put(selected, v, std::uint8_t(0));
+    sized.report = detect_important_areas(tm, curvatures, head_size, selected, options.areas, np);
+    sized.selected.resize(n);
+    for(auto v : vertices(tm)) sized.selected[get(index, v)] = get(selected, v);
+    result.timings.emplace_back("important_areas" + timing_suffix, seconds_since(t0));
+    return sized;
+  };
+  struct Outcome {  // what depends on the frame and the nose root
+    Area_separation_report separation;
+    std::vector<std::int32_t> area_of_vertex;
+    Landmark_set landmarks;
+    Face_model_check_report face_check;
+  };
+  // `selected` must hold the areas of the hypothesis' head size
+  auto run_hypothesis = [&](const Head_frame& f, std::size_t tip, const Area_separation_options& separation,
+                            const std::string& timing_suffix) {
+    Outcome r;
     auto t0 = Clock::now();
     r.separation = separate_head_areas(tm, f, tip, selected, areas, separation, np);
     r.area_of_vertex.resize(n);
     for(auto v : vertices(tm)) r.area_of_vertex[get(index, v)] = get(areas, v);
-    r.timings.emplace_back("area_separation", seconds_since(t0));
-    if(!options.find_landmarks) return;
+    result.timings.emplace_back("area_separation" + timing_suffix, seconds_since(t0));
+    if(!options.find_landmarks) return r;
     t0 = Clock::now();
-    r.landmarks = find_all_control_points(tm, f, r.separation.profile, r.area_of_vertex, mean_curvature, r.evaluation,
+    r.landmarks = find_all_control_points(tm, f, r.separation.profile, r.area_of_vertex, mean_curvature, result.evaluation,
                                           options.control_points, nullptr, np);
-    r.timings.emplace_back("control_points", seconds_since(t0));
-    if(options.face_model.empty()) return;
+    result.timings.emplace_back("control_points" + timing_suffix, seconds_since(t0));
+    if(options.face_model.empty()) return r;
     t0 = Clock::now();
     r.face_check = check_landmarks_with_face_model(
         options.face_model, r.landmarks, positions, [&](const Eigen::Vector3d& p) { return f.to_canonical(p); },
         [&](const Eigen::Vector3d& c) { return f.from_canonical(c); }, options.face_check, &on_border);
-    r.timings.emplace_back("face_model", seconds_since(t0));
+    result.timings.emplace_back("face_model" + timing_suffix, seconds_since(t0));
+    return r;
   };
-  result.mean_curvature = mean_curvature;
-  run_areas(result, estimated_frame.scale);
-  run_hypothesis(result, estimated_frame, result.nose_tip_vertex, options.separation);
+  auto keep = [&](Sized_areas sized, Outcome outcome) {
+    result.areas = std::move(sized.report);
+    result.selected = std::move(sized.selected);
+    result.separation = std::move(outcome.separation);
+    result.area_of_vertex = std::move(outcome.area_of_vertex);
+    result.landmarks = std::move(outcome.landmarks);
+    result.face_check = std::move(outcome.face_check);
+  };
+  const Sized_areas first_areas = run_areas(estimated_frame.scale, "");
+  keep(first_areas, run_hypothesis(estimated_frame, result.nose_tip_vertex, options.separation, ""));
   if(!options.try_hypotheses || !options.find_landmarks || options.face_model.empty()) return result;
   // a face score can reach 1 at most, so once the kept one is within the margin of it no other
   // hypothesis can replace it
@@ -257,17 +279,13 @@ Facial_landmark_result detect_facial_landmarks(const TriangleMesh& tm, const Fac
   std::vector<double> size_factors{1.0};
   size_factors.insert(size_factors.end(), options.head_size_factors.begin(), options.head_size_factors.end());
   for(const double factor : size_factors) {
-    Facial_landmark_result sized;  // the important areas at this head size
-    sized.mean_curvature = mean_curvature;
+    Sized_areas sized;
     if(factor == 1.0) {
-      sized.areas = result.areas;
-      sized.selected = result.selected;
-      sized.evaluation = result.evaluation;
-      for(auto v : vertices(tm)) put(selected, v, result.selected[get(index, v)]);
+      sized = first_areas;
+      for(auto v : vertices(tm)) put(selected, v, first_areas.selected[get(index, v)]);
     } else {
-      run_areas(sized, factor * estimated_frame.scale);
+      sized = run_areas(factor * estimated_frame.scale, " (other hypotheses)");
       ++result.n_hypotheses;
-      for(auto& [step, seconds] : sized.timings) result.timings.emplace_back(step + " (other hypotheses)", seconds);
     }
     const std::string size_name = factor == 1.0 ? "" : internal::json_number(factor) + " x head size, ";
     for(std::size_t fi = 0; fi < frames.size(); ++fi) {
@@ -283,21 +301,14 @@ Facial_landmark_result detect_facial_landmarks(const TriangleMesh& tm, const Fac
         tried.push_back(profile.nose_root);
         if(factor == 1.0 && fi == 0 && ri == 0) continue;  // the first hypothesis, run above
         if(settled()) return result;
-        Facial_landmark_result other = sized;
-        other.timings.clear();
-        run_hypothesis(other, f, frames[fi].tip, separation);
+        Outcome other = run_hypothesis(f, frames[fi].tip, separation, " (other hypotheses)");
         ++result.n_hypotheses;
-        for(auto& [step, seconds] : other.timings) result.timings.emplace_back(step + " (other hypotheses)", seconds);
         if(other.face_check.face_score > result.face_check.face_score + options.hypothesis_margin) {
-          other.timings = std::move(result.timings);
-          other.frame = result.frame;
-          other.frame.frame = f;
-          other.nose_tip_vertex = frames[fi].tip;
-          other.frame.nose_tip_vertex = frames[fi].tip;
-          other.n_hypotheses = result.n_hypotheses;
-          other.frame_flipped = frames[fi].flipped;
-          other.hypothesis = size_name + frames[fi].name + roots[ri].first;
-          result = std::move(other);
+          keep(sized, std::move(other));
+          result.frame.frame = f;
+          result.nose_tip_vertex = result.frame.nose_tip_vertex = frames[fi].tip;
+          result.frame_flipped = frames[fi].flipped;
+          result.hypothesis = size_name + frames[fi].name + roots[ri].first;
         }
       }
     }

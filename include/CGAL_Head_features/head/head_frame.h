@@ -394,14 +394,14 @@ Head_frame_estimate estimate_head_frame(const TriangleMesh& tm, const Head_frame
     f0.normalize();
     if(f0.dot(dirs[tip_dir]) < 0) f0 = -f0;
     const Eigen::Vector3d g = n.cross(f0);
-    // the tip_vertex: the most forward midline vertex near the most protruding one
+    // the tip: the most forward midline vertex near the most protruding one
     const std::size_t start = tip_vertex;
     for(std::size_t m : midline)
       if((points[m] - points[start]).norm() <= nose_height && f0.dot(points[m] - t) > 0) tip_vertex = m;
     for(std::size_t m : midline)
       if((points[m] - points[start]).norm() <= nose_height && f0.dot(points[m] - points[tip_vertex]) > 0) tip_vertex = m;
 
-    // up sign: mean fall-off of the front profile within 1.5 nose heights above and below the tip_vertex
+    // up sign: mean fall-off of the front profile within 1.5 nose heights above and below the tip
     constexpr int n_bins = 12;
     std::array<double, n_bins> above, below;
     above.fill(-std::numeric_limits<double>::infinity());
