@@ -21,6 +21,7 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 include(CGAL_Eigen3_support)
 find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
 
 # ---- the module: header-only, an INTERFACE target ----
 add_library(CGAL_Head_features INTERFACE)
@@ -28,7 +29,7 @@ add_library(CGAL_Head_features::CGAL_Head_features ALIAS CGAL_Head_features)
 target_include_directories(CGAL_Head_features INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(CGAL_Head_features INTERFACE CGAL::CGAL CGAL::Eigen3_support Boost::boost)
+target_link_libraries(CGAL_Head_features INTERFACE CGAL::CGAL CGAL::Eigen3_support Boost::boost nlohmann_json::nlohmann_json)
 target_compile_features(CGAL_Head_features INTERFACE cxx_std_17)
 
 set(HF_WARNINGS -Wall -Wextra -Wpedantic)
@@ -64,6 +65,7 @@ find_dependency(CGAL 5.5)
 find_dependency(Eigen3 3.4 NO_MODULE)
 include(CGAL_Eigen3_support)
 find_dependency(Boost 1.74)
+find_dependency(nlohmann_json 3.10)
 include("${CMAKE_CURRENT_LIST_DIR}/CGAL_Head_featuresTargets.cmake")
 ]] @ONLY)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/CGAL_Head_featuresConfigVersion.cmake

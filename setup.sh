@@ -17,7 +17,7 @@ jobs="$(nproc 2>/dev/null || echo 2)"
 # gdal-bin: the tests read the GeoTIFF and GeoJSON outputs back with gdalinfo/ogrinfo;
 # python3-numpy, python3-scipy: the forestry scorer the crown tests compare against
 packages=(build-essential cmake ninja-build ccache pkg-config python3
-          libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev
+          libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev nlohmann-json3-dev
           libgtest-dev libgmock-dev libbenchmark-dev libpng-dev
           libgdal-dev libopencv-imgproc-dev
           gdal-bin python3-numpy python3-scipy)

@@ -7,6 +7,8 @@
 #include "head_pipeline.h"
 #include "head_step_pictures.h"
 
+#include <CGAL_Head_features/io/landmark_io.h>
+
 #include <charconv>
 #include <cstdio>
 #include <chrono>
@@ -39,6 +41,7 @@ int head_command(const std::vector<std::string>& raw, const std::string& command
                                   "face model and keep the most face-like; off: the first frame and profile only"},
       {"head-sizes", true, false, "the multiples of the head size tried as hypotheses, e.g. 0.7,0.5 (default none)"},
       {"root-reaches", true, false, "the nose-root windows tried as hypotheses, in head sizes above the tip (default 0.45,0.3,0.2; none)"},
+      {"ear-bands", true, false, "the depths of the second pass's ear bands behind the nose tip, in fitted IOD (default 1.6,1.8,2.0; none)"},
       {"model-predictions", true, false, "on (default): a landmark the detectors miss or misplace is put where the face "
                                          "model predicts it (source face_model, confidence 0); off: reported missing"},
       {"force", false, false, "write the outputs even when the face score is below --min-face-score (exit 0, with a warning)"},
@@ -133,6 +136,7 @@ int head_command(const std::vector<std::string>& raw, const std::string& command
   };
   number_list("head-sizes", options.head_size_factors);
   number_list("root-reaches", options.root_reaches);
+  number_list("ear-bands", options.ear_band_depths);
   const double min_face_score = args.get_number("min-face-score", 0.5);
   if(!(min_face_score >= 0 && min_face_score <= 1)) throw Usage_error(command + ": --min-face-score must lie in [0, 1]");
 

@@ -13,7 +13,7 @@
 
 #include <CGAL_Head_features/curvature/meyer_curvatures.h>
 #include <CGAL_Head_features/head/control_points.h>
-#include <CGAL_Head_features/head/landmarks.h>
+#include <CGAL_Head_features/io/landmark_io.h>
 
 #include <iostream>
 #include <limits>

@@ -8,7 +8,7 @@
 
 #include <CGAL_Head_features/Estimator_registry.h>
 #include <CGAL_Head_features/exceptions.h>
-#include <CGAL_Head_features/head/landmarks.h>
+#include <CGAL_Head_features/io/landmark_io.h>
 #include <CGAL_Head_features/internal/number_parsing.h>
 
 #include <CGAL/Surface_mesh/IO/PLY.h>

@@ -2,7 +2,7 @@
 #include "head_config.h"
 
 #include <CGAL_Head_features/Estimator_registry.h>
-#include <CGAL_Head_features/head/landmarks.h>
+#include <CGAL_Head_features/io/landmark_io.h>
 #include <CGAL_Head_features/internal/number_parsing.h>
 
 #include <charconv>

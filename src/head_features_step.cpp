@@ -7,7 +7,7 @@
 #include "mesh_render.h"
 
 #include <CGAL_Head_features/exceptions.h>
-#include <CGAL_Head_features/head/landmarks.h>
+#include <CGAL_Head_features/io/landmark_io.h>
 #include <CGAL_Head_features/internal/eigen_helpers.h>
 #include <CGAL_Head_features/io/scalar_export.h>
 

@@ -6,6 +6,7 @@
 #include "head_features_step.h"
 #include "mesh_render.h"
 
+#include <CGAL_Head_features/io/landmark_io.h>
 #include <CGAL_Head_features/io/scalar_export.h>
 
 #include <algorithm>

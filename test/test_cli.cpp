@@ -332,7 +332,7 @@ TEST(Cli, NumbersOutOfRangeAreUsageErrorsOnTheCommandLineAndBadInputInFiles)
   write_text(config, "{\"areas\": {\"eyes\": {\"truncate\": 1e400}}}\n");
   const Cli_run r = run("features " + tetra.string() + out + " --config " + config.string());
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("'1e400' is out of range"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("number overflow parsing '1e400'"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
 }
 

@@ -9,6 +9,7 @@
 #include "head_pipeline.h"
 
 #include <CGAL_Head_features/curvature/meyer_curvatures.h>
+#include <CGAL_Head_features/io/json.h>
 #include <CGAL_Head_features/io/scalar_export.h>
 #include <CGAL_Head_features/study/analytic_surfaces.h>
 

@@ -122,6 +122,23 @@ TEST(LandmarkFiles, JsonRoundTripAndStrictReader)
   EXPECT_THROW(HF::parse_json("{\"a\": [1, 2,]}"), HF::Invalid_input);
   EXPECT_THROW(HF::parse_json("{\"a\": 1} x"), HF::Invalid_input);
   EXPECT_THROW(HF::parse_json("{\"a\": 01}"), HF::Invalid_input);
+  // numbers beyond the double range, more than 64 nested levels and comments are refused; a UTF-8
+  // byte order mark is skipped
+  EXPECT_THROW(HF::parse_json("{\"rings\": 1e400}"), HF::Invalid_input);
+  EXPECT_THROW(HF::parse_json(std::string(65, '[') + std::string(65, ']')), HF::Invalid_input);
+  EXPECT_NO_THROW(HF::parse_json(std::string(64, '[') + std::string(64, ']')));
+  EXPECT_THROW(HF::parse_json("{\"a\": 1 /* c */}"), HF::Invalid_input);
+  EXPECT_EQ(HF::parse_json("\xEF\xBB\xBF{\"a\": 2}").member("a")->number, 2);
+  // members keep the file's order
+  const HF::Json_value ordered = HF::parse_json("{\"z\": 1, \"a\": 2}");
+  ASSERT_EQ(ordered.object.size(), 2u);
+  EXPECT_EQ(ordered.object[0].first, "z");
+  // a vertex that is no index is refused rather than cast
+  for(const char* vertex : {"1e300", "-2", "1.5"})
+    EXPECT_THROW(HF::landmarks_from_json(HF::parse_json(std::string("{\"landmarks\": [{\"name\": \"nose_tip\", \"position\": [0, 0, 0], \"vertex\": ") +
+                                                        vertex + "}]}")),
+                 HF::Invalid_input)
+        << vertex;
   std::ostringstream csv, pp;
   HF::write_landmarks_csv(csv, set);
   EXPECT_EQ(csv.str(), "name,x,y,z,vertex\nnose_tip,1.5,-2,3e-07,42\n");

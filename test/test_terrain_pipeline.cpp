@@ -4,7 +4,7 @@
 // crown detection study (`compare --crowns`), checked against the forestry scorer on real data.
 #include "support/cli_runner.h"
 #include <CGAL_Head_features/Estimator_registry.h>
-#include <CGAL_Head_features/head/landmarks.h>
+#include <CGAL_Head_features/io/landmark_io.h>
 #include <CGAL_Head_features/study/analytic_surfaces.h>
 #include <CGAL_Head_features/terrain/point_cloud_io.h>
 #include <CGAL_Head_features/terrain/synthetic_forest.h>

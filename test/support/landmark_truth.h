@@ -6,7 +6,7 @@
 // per-landmark error the head tests assert on.
 
 #include <CGAL_Head_features/head/landmark_scoring.h>
-#include <CGAL_Head_features/head/landmarks.h>
+#include <CGAL_Head_features/io/landmark_io.h>
 
 #include <filesystem>
 #include <fstream>

@@ -37,6 +37,14 @@ struct Ear_point_options {
   /// the band lies this far behind the nose tip (front to back): the tragus is ~80-100 mm behind the
   /// pronasale and the auricle ~30-35 mm wide (Farkas 1994), with L ~ 50 mm.
   double min_behind_tip = 1.0, max_behind_tip = 3.4;
+  /// the inter-ocular distance (between the outer eye corners, input units) when it is known, e.g.
+  /// from the face shape model fitted to a first detection; 0 when not. With it the band's place
+  /// behind the nose tip is set in IOD (`min_behind_tip_iod`, `max_behind_tip_iod`) rather than in
+  /// nose lengths: the nose length is measured from the detected nose root, which moves between
+  /// valleys on some profiles, and it varies among faces more than the eyes' spacing does.
+  double inter_ocular_distance = 0;
+  /// the band's front and back, behind the nose tip, in IOD when `inter_ocular_distance` is known.
+  double min_behind_tip_iod = 0.7, max_behind_tip_iod = 1.9;
   /// a cell of the side depth map stands out when it is this far beyond the fitted skull envelope.
   double min_protrusion = 0.08;
   /// the auricle stands ~15-20 mm (0.3-0.4 L) out of the mastoid region (Farkas 1994): the part must reach this.
@@ -171,8 +179,10 @@ inline Ear_points ear_points_from_canonical(const std::vector<Eigen::Vector3d>& 
     return ear;
   }
   const double L = profile.nose_length;
+  const double iod = options.inter_ocular_distance;
   const double z_low = profile.base.z() - options.band_margin * L, z_high = profile.root.z() + options.band_margin * L;
-  const double y_low = profile.tip.y() - options.max_behind_tip * L, y_high = profile.tip.y() - options.min_behind_tip * L;
+  const double y_low = profile.tip.y() - (iod > 0 ? options.max_behind_tip_iod * iod : options.max_behind_tip * L);
+  const double y_high = profile.tip.y() - (iod > 0 ? options.min_behind_tip_iod * iod : options.min_behind_tip * L);
   const double midline = profile.tip.x();
   // a dozen cells over the ear's height, and cells no smaller than an edge so they hold vertices
   Side_depth_map map;
@@ -333,7 +343,8 @@ inline Ear_points ear_points_from_canonical(const std::vector<Eigen::Vector3d>& 
 /// the subject's right (`right_side`) or left as the extremes of the part of the head side that
 /// stands out of the skull's envelope, looking along the head frame's x axis: in the band from
 /// `band_margin` L below the nose base to `band_margin` L above the nose root and from
-/// `max_behind_tip` to `min_behind_tip` L behind the nose tip (the canon's ear: Farkas, Hreczko,
+/// `max_behind_tip` to `min_behind_tip` L (or `max_behind_tip_iod` to `min_behind_tip_iod` IOD when
+/// `inter_ocular_distance` is given) behind the nose tip (the canon's ear: Farkas, Hreczko,
 /// Kolar and Munro 1985), the side's depth map (largest |x| per cell) gets a quadratic envelope
 /// x = f(y, z) fitted robustly (cells standing out are dropped and the fit repeated); the ear is
 /// the most voluminous 4-connected set of cells beyond it by `min_protrusion` L that peaks beyond
@@ -348,8 +359,10 @@ Ear_points find_ear_points(const TriangleMesh& tm, const Head_frame& frame, cons
 {
   if(!(options.band_margin >= 0) || !(options.min_behind_tip >= 0) || !(options.max_behind_tip > options.min_behind_tip) ||
      !(options.min_protrusion > 0) || !(options.min_peak_protrusion >= options.min_protrusion) || !(options.min_height > 0) ||
-     !(options.min_head_behind >= 0) || !(options.max_lobe_behind_top >= 0) || !(options.extreme_plateau >= 0))
-    throw Invalid_input("find_ear_points: the options must be positive, max_behind_tip > min_behind_tip and "
+     !(options.min_head_behind >= 0) || !(options.max_lobe_behind_top >= 0) || !(options.extreme_plateau >= 0) ||
+     !(options.inter_ocular_distance >= 0) || !(options.min_behind_tip_iod >= 0) ||
+     !(options.max_behind_tip_iod > options.min_behind_tip_iod))
+    throw Invalid_input("find_ear_points: the options must be positive, max_behind_tip > min_behind_tip (also in IOD) and "
                         "min_peak_protrusion >= min_protrusion");
   using Geometry = internal::Mesh_geometry<TriangleMesh, NamedParameters>;
   const auto vpm = Geometry::vertex_point_map(tm, np);

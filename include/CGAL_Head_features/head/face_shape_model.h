@@ -14,6 +14,7 @@
 #include <CGAL_Head_features/exceptions.h>
 #include <CGAL_Head_features/head/head_frame.h>
 #include <CGAL_Head_features/head/landmarks.h>
+#include <CGAL_Head_features/io/landmark_io.h>
 
 #include <Eigen/Dense>
 

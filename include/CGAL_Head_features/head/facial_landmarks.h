@@ -14,6 +14,7 @@
 #include <CGAL_Head_features/head/head_frame.h>
 #include <CGAL_Head_features/head/important_areas.h>
 #include <CGAL_Head_features/head/secondary_control_points.h>
+#include <CGAL_Head_features/io/json.h>
 #include <CGAL_Head_features/selection/vertex_evaluation.h>
 
 #include <CGAL/boost/graph/properties.h>
@@ -59,6 +60,15 @@ struct Facial_landmark_options {
   /// mesh larger than the head. Empty by default: on the annotated heads {0.7, 0.5} improved no
   /// head once the nose-root hypotheses run (doc/head_pipeline.md, "Generalisation").
   std::vector<double> head_size_factors;
+  /// once a hypothesis is kept, the ears are looked for again in bands reaching these many
+  /// inter-ocular distances behind the nose tip, the IOD being the one of the face model fitted to
+  /// the other landmarks (`Ear_point_options::inter_ocular_distance`); on each side the detection
+  /// nearest where that fit puts the ear is kept, the first one included. Empty: the first only.
+  std::vector<double> ear_band_depths{1.6, 1.8, 2.0};
+  /// another band's ear replaces the first detection's only when its cost is lower by more than
+  /// this: for an ear placed within the model's spread each of its two points has r^2 ~ chi^2_3 / 3,
+  /// so the cost of a right ear scatters by ~1.15 (standard deviation) and smaller gains are noise.
+  double ear_candidate_margin = 1.0;
 };
 
 /// \ingroup HF_head
@@ -114,32 +124,29 @@ Landmark_set find_all_control_points(const TriangleMesh& tm, const Head_frame& f
   return landmarks;
 }
 
-/// \ingroup HF_head
-/// detects the facial landmarks of a head mesh in any orientation and unit.
-///
-/// Steps: the head frame (`estimate_head_frame()`, or the stated axes), Meyer's curvature
-/// (`compute_meyer_curvatures()`), the important areas (`detect_important_areas()`), and then,
-/// for each hypothesis of the frame and of the nose root's place, the areas' separation
-/// (`separate_head_areas()`), the control points (`find_all_control_points()`) and their check
-/// against the face shape model (`check_landmarks_with_face_model()`): a detection outside the
-/// spread the model allows is replaced by the model's prediction or reported missing, and the
-/// hypothesis with the most face-like constellation (highest face score) is kept. `result.face_check.face_score` (the
-/// share of the model's landmarks found where a face has them) tells a head from a body, a
-/// sphere or a terrain: `doc/head_pipeline.md` gives the measured scores.
-///
-/// \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex index
-/// \param np `vertex_point_map` (default: the mesh's points)
-/// \returns `result.frame.found` false (with `frame.reason`) when no head frame was found
-/// \throws Invalid_input when `tm` is not a triangle mesh, or for invalid options
-template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
-Facial_landmark_result detect_facial_landmarks(const TriangleMesh& tm, const Facial_landmark_options& options = {},
-                                               const NamedParameters& np = CGAL::parameters::default_values())
+namespace internal {
+
+// per vertex index, the input position and whether the vertex lies on a border
+template <class TriangleMesh, class NamedParameters>
+std::pair<std::vector<Eigen::Vector3d>, std::vector<char>> positions_and_border_flags(const TriangleMesh& tm, const NamedParameters& np)
+{
+  const auto vpm = Mesh_geometry<TriangleMesh, NamedParameters>::vertex_point_map(tm, np);
+  const auto index = get(CGAL::vertex_index, tm);
+  std::pair<std::vector<Eigen::Vector3d>, std::vector<char>> out{std::vector<Eigen::Vector3d>(num_vertices(tm)), std::vector<char>(num_vertices(tm), 0)};
+  for(auto v : vertices(tm)) {
+    out.first[get(index, v)] = to_eigen(get(vpm, v));
+    out.second[get(index, v)] = bool(CGAL::is_border(v, tm));
+  }
+  return out;
+}
+
+// the hypothesis search of `detect_facial_landmarks()`, before the second pass
+template <class TriangleMesh, class NamedParameters>
+Facial_landmark_result most_face_like_hypothesis(const TriangleMesh& tm, const Facial_landmark_options& options, const NamedParameters& np)
 {
   using Clock = std::chrono::steady_clock;
   auto seconds_since = [](Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  using Geometry = internal::Mesh_geometry<TriangleMesh, NamedParameters>;
   using GT = typename CGAL::GetGeomTraits<TriangleMesh, NamedParameters>::type;
-  const auto vpm = Geometry::vertex_point_map(tm, np);
   const auto index = get(CGAL::vertex_index, tm);
   const std::size_t n = num_vertices(tm);
   if(!CGAL::is_triangle_mesh(tm)) throw Invalid_input("detect_facial_landmarks: the mesh is not a triangle mesh");
@@ -150,12 +157,9 @@ Facial_landmark_result detect_facial_landmarks(const TriangleMesh& tm, const Fac
   result.timings.emplace_back("frame", seconds_since(start));
   if(!result.frame.found) return result;
   const Head_frame estimated_frame = result.frame.frame;
-  std::vector<Eigen::Vector3d> positions(n);
-  std::vector<char> on_border(n, 0);
-  for(auto v : vertices(tm)) {
-    positions[get(index, v)] = internal::to_eigen(get(vpm, v));
-    on_border[get(index, v)] = bool(CGAL::is_border(v, tm));
-  }
+  const auto positions_and_borders = positions_and_border_flags(tm, np);
+  const std::vector<Eigen::Vector3d>& positions = positions_and_borders.first;
+  const std::vector<char>& on_border = positions_and_borders.second;
   if(result.frame.method == "auto") {
     result.nose_tip_vertex = result.frame.nose_tip_vertex;
   } else {
@@ -274,7 +278,7 @@ Facial_landmark_result detect_facial_landmarks(const TriangleMesh& tm, const Fac
                          s);
     }
 
-  const double mean_edge = internal::mean_canonical_edge(tm, positions);  // a length: the same in any frame
+  const double mean_edge = mean_canonical_edge(tm, positions);  // a length: the same in any frame
   std::vector<Eigen::Vector3d> canonical(n);
   std::vector<double> size_factors{1.0};
   size_factors.insert(size_factors.end(), options.head_size_factors.begin(), options.head_size_factors.end());
@@ -313,6 +317,99 @@ Facial_landmark_result detect_facial_landmarks(const TriangleMesh& tm, const Fac
       }
     }
   }
+  return result;
+}
+
+} // namespace internal
+
+/// \ingroup HF_head
+/// detects the facial landmarks of a head mesh in any orientation and unit.
+///
+/// Steps: the head frame (`estimate_head_frame()`, or the stated axes), Meyer's curvature
+/// (`compute_meyer_curvatures()`), the important areas (`detect_important_areas()`), and then,
+/// for each hypothesis of the frame and of the nose root's place, the areas' separation
+/// (`separate_head_areas()`), the control points (`find_all_control_points()`) and their check
+/// against the face shape model (`check_landmarks_with_face_model()`): a detection outside the
+/// spread the model allows is replaced by the model's prediction or reported missing, and the
+/// hypothesis with the most face-like constellation (highest face score) is kept. In the kept
+/// hypothesis the ears are then detected again in bands placed by the IOD of the model fitted to
+/// the other landmarks, and on each side the ear detection nearest the model's prediction is kept
+/// (`Facial_landmark_options::ear_band_depths`). `result.face_check.face_score` (the
+/// share of the model's landmarks found where a face has them) tells a head from a body, a
+/// sphere or a terrain: `doc/head_pipeline.md` gives the measured scores.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex index
+/// \param np `vertex_point_map` (default: the mesh's points)
+/// \returns `result.frame.found` false (with `frame.reason`) when no head frame was found
+/// \throws Invalid_input when `tm` is not a triangle mesh, or for invalid options
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Facial_landmark_result detect_facial_landmarks(const TriangleMesh& tm, const Facial_landmark_options& options = {},
+                                               const NamedParameters& np = CGAL::parameters::default_values())
+{
+  Facial_landmark_result result = internal::most_face_like_hypothesis(tm, options, np);
+  if(options.ear_band_depths.empty() || !result.frame.found || !options.find_landmarks || options.face_model.empty()) return result;
+  const auto start = std::chrono::steady_clock::now();
+  const auto positions_and_borders = internal::positions_and_border_flags(tm, np);
+  const std::vector<Eigen::Vector3d>& positions = positions_and_borders.first;
+  const std::vector<char>& on_border = positions_and_borders.second;
+  const Head_frame& f = result.frame.frame;
+  auto detect = [&](const Control_point_options& control_points) {
+    return find_all_control_points(tm, f, result.separation.profile, result.area_of_vertex, result.mean_curvature, result.evaluation,
+                                   control_points, nullptr, np);
+  };
+  const auto is_ear = [](const std::string& name, const std::string& side) { return anatomical_unit_of(name) == side + "_ear"; };
+  const auto ear_unit = [&](const std::string& name) { return is_ear(name, "right") || is_ear(name, "left"); };
+  // the first detection's landmarks (before the model's check) and the face model fitted to them
+  // without the ears: its prediction of the ears owes nothing to any ear candidate
+  Landmark_set first = detect(options.control_points);
+  Landmark_set face_in_frame;
+  for(const Landmark& l : first.landmarks)
+    if(!ear_unit(l.name)) face_in_frame.landmarks.push_back({l.name, f.to_canonical(l.position), l.vertex, l.area});
+  const Face_shape_fit fit = fit_face_shape_model(options.face_model, face_in_frame, options.face_check.fit);
+  if(!fit.valid) return result;
+  std::vector<Landmark_set> candidates{first};
+  Control_point_options by_iod = options.control_points;
+  by_iod.ear_shape.inter_ocular_distance = fit.transform.scale;
+  for(const double depth : options.ear_band_depths) {
+    by_iod.ear_shape.max_behind_tip_iod = depth;
+    candidates.push_back(detect(by_iod));
+  }
+  // per side, the candidate whose ear points lie nearest the prediction (truncated quadratic cost,
+  // a missing point charged the inlier threshold's square); the first detection unless beaten by
+  // more than the margin
+  const double t2 = options.face_check.fit.inlier_threshold * options.face_check.fit.inlier_threshold;
+  auto cost_of = [&](const Landmark_set& set, const std::string& side) {
+    double cost = 0;
+    for(std::size_t i = 0; i < options.face_model.names.size(); ++i) {
+      if(!is_ear(options.face_model.names[i], side)) continue;
+      const Landmark* l = set.find(options.face_model.names[i]);
+      const double r = l ? (f.to_canonical(l->position) - fit.predicted(options.face_model, i)).norm() /
+                               (fit.transform.scale * options.face_model.spread[i])
+                         : std::numeric_limits<double>::infinity();
+      cost += std::min(r * r, t2);
+    }
+    return cost;
+  };
+  Landmark_set landmarks = first;
+  for(const std::string side : {"right", "left"}) {
+    std::size_t best = 0;
+    double best_cost = cost_of(first, side) - options.ear_candidate_margin;
+    for(std::size_t k = 1; k < candidates.size(); ++k)
+      if(const double c = cost_of(candidates[k], side); c < best_cost) best_cost = c, best = k;
+    if(best == 0) continue;
+    const auto off_side = [&](const auto& l) { return is_ear(l.name, side); };
+    landmarks.landmarks.erase(std::remove_if(landmarks.landmarks.begin(), landmarks.landmarks.end(), off_side), landmarks.landmarks.end());
+    landmarks.missing.erase(std::remove_if(landmarks.missing.begin(), landmarks.missing.end(), off_side), landmarks.missing.end());
+    for(const Landmark& l : candidates[best].landmarks)
+      if(off_side(l)) landmarks.landmarks.push_back(l);
+    for(const Missing_landmark& m : candidates[best].missing)
+      if(off_side(m)) landmarks.missing.push_back(m);
+  }
+  result.face_check = check_landmarks_with_face_model(
+      options.face_model, landmarks, positions, [&](const Eigen::Vector3d& p) { return f.to_canonical(p); },
+      [&](const Eigen::Vector3d& c) { return f.from_canonical(c); }, options.face_check, &on_border);
+  result.landmarks = std::move(landmarks);
+  result.timings.emplace_back("ear_candidates", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return result;
 }
 

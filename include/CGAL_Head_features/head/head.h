@@ -15,5 +15,6 @@
 #include <CGAL_Head_features/head/landmark_scoring.h>
 #include <CGAL_Head_features/head/landmarks.h>
 #include <CGAL_Head_features/head/secondary_control_points.h>
+#include <CGAL_Head_features/io/landmark_io.h>
 
 #endif // CGAL_HEAD_FEATURES_HEAD_H
