@@ -29,6 +29,11 @@ const std::vector<Flag>& compare_flags()
     {"surfaces", true, false, "comma-separated surfaces (default: all; see the summary below)"},
     {"seed", true, false, "seed of the jittered sampling (default 2017)"},
     {"quiet", false, false, "no progress on stderr"},
+    {"noise", true, false, "noise levels s, comma-separated, or none: every vertex moved along its normal by "
+                           "N(0, (s * mean edge)^2), seeded (default 0,0.02,0.05,0.1,0.2); writes noise.csv, noise_*.png"},
+    {"noise-surfaces", true, false, "surfaces of the noise part (default: torus and franke among --surfaces)"},
+    {"noise-resolution", true, false, "resolution index of the noise part, 0 (coarsest) to 3 (finest, default)"},
+    {"no-sweep", false, false, "no bandwidth sweep of the fitting estimators in the noise part (bandwidth_*.png)"},
     {"terrain", true, false, "run the smoothing study (seed 001, approach 2) on this point cloud instead: TIN vs grid of "
                              "the cell means at cell sizes 0.5-16 (doc/terrain.md)"},
     {"crowns", true, false, "run the crown detection study on this point cloud instead: every --crown-method at several "
@@ -158,7 +163,8 @@ int run_crown_comparison(const Arguments& arguments, const std::string& input, c
 
 int run_compare(const std::vector<std::string>& args)
 {
-  const std::string usage = "head_features compare [--quick] [--methods a,b] [--surfaces s,t] [--seed N] -o OUTDIR\n"
+  const std::string usage = "head_features compare [--quick] [--methods a,b] [--surfaces s,t] [--seed N] "
+                            "[--noise 0,0.1|none] [--noise-surfaces s,t] [--noise-resolution 0-3] [--no-sweep] -o OUTDIR\n"
                             "       head_features compare --terrain POINTS [--methods a,b] -o OUTDIR\n"
                             "       head_features compare --crowns POINTS --reference TREES.csv [--hull HULL.json] "
                             "[--cells 0.25,0.5,1] [--crown-methods a,b] [--densities 2,5,15|none] -o OUTDIR";
@@ -208,6 +214,29 @@ int run_compare(const std::vector<std::string>& args)
         throw Usage_error("unknown surface '" + s + "' in --surfaces (see --help)");
     if(options.surfaces.empty()) throw Usage_error("--surfaces needs at least one surface");
   }
+  if(const auto noise = arguments.get("noise")) {
+    options.noise_levels.clear();
+    if(*noise != "none")
+      for(const std::string& item : split_list(*noise)) {
+        char* end = nullptr;
+        const double x = std::strtod(item.c_str(), &end);
+        if(end == item.c_str() || *end != '\0' || !(x >= 0) || !std::isfinite(x))
+          throw Usage_error("--noise expects non-negative numbers separated by commas, or none");
+        options.noise_levels.push_back(x);
+      }
+  }
+  if(const auto surfaces = arguments.get("noise-surfaces")) {
+    options.noise_surfaces = split_list(*surfaces);
+    const auto& all = study::study_surface_names();
+    for(const std::string& s : options.noise_surfaces)
+      if(std::find(all.begin(), all.end(), s) == all.end())
+        throw Usage_error("unknown surface '" + s + "' in --noise-surfaces (see --help)");
+  }
+  const double noise_resolution = arguments.get_number("noise-resolution", options.noise_resolution);
+  if(!(noise_resolution >= 0 && noise_resolution <= 3) || noise_resolution != std::floor(noise_resolution))
+    throw Usage_error("option --noise-resolution expects 0, 1, 2 or 3");
+  options.noise_resolution = static_cast<unsigned>(noise_resolution);
+  options.bandwidth_sweep = !arguments.has("no-sweep");
   Progress progress(arguments.has("quiet"));
   if(const auto terrain = arguments.get("terrain"))
     return run_terrain_comparison(*terrain, *output, options.methods, progress);
@@ -221,6 +250,7 @@ int run_compare(const std::vector<std::string>& args)
             << " surfaces in " << result.seconds << " s\n"
             << "wrote " << files.csv.string() << ", " << files.convergence.string() << ", "
             << files.markdown.string();
+  if(!files.noise.empty()) std::cout << ", " << files.noise.string();
   for(const auto& plot : files.plots) std::cout << ", " << plot.string();
   std::cout << "\n";
   if(!result.failures.empty()) throw std::runtime_error(std::to_string(result.failures.size()) + " estimator runs failed");

@@ -3,6 +3,7 @@
 
 #include <CGAL_Head_features/Estimator_registry.h>
 #include <CGAL_Head_features/exceptions.h>
+#include <CGAL_Head_features/internal/fitting.h>
 #include <CGAL_Head_features/study/analytic_surfaces.h>
 
 #include "atomic_output.h"
@@ -19,6 +20,7 @@
 #include <map>
 #include <numeric>
 #include <ostream>
+#include <random>
 #include <sstream>
 
 namespace CGAL_Head_features {
@@ -231,26 +233,28 @@ std::vector<std::string> chosen_surfaces(const std::vector<std::string>& request
   return ordered;
 }
 
-/// the study of one estimator on one mesh: one row per quantity.
-void evaluate_estimator(const Estimator_info& info, const Mesh& mesh, Estimate_map map,
-                        const std::vector<Exact_curvature>& exact, const std::vector<bool>& evaluated,
-                        Study_row base, double iqr_factor, Study_result& result)
+/// runs `info` with `parameters` on `mesh` and appends one row per quantity (copies of `base`
+/// with the metrics against `exact` over the `evaluated` vertices); a throwing run is a failure
+/// and its rows have no values.
+template <class Row>
+void measure_estimator(const Estimator_info& info, const Mesh& mesh, Estimate_map map, const Parameter_list& parameters,
+                       const std::vector<Exact_curvature>& exact, const std::vector<bool>& evaluated, Row base,
+                       double iqr_factor, const std::string& where, std::vector<Row>& rows,
+                       std::vector<std::string>& failures)
 {
   for(Mesh::Vertex_index v : vertices(mesh)) map[v] = Estimate();
   std::string failure;
   const auto start = Clock::now();
   try {
-    info.run(mesh, map, {});
+    info.run(mesh, map, parameters);
   } catch(const std::exception& e) {
     failure = e.what();
   }
   base.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  if(!failure.empty())
-    result.failures.push_back(std::string(info.name) + " on " + base.surface + "@" + format_number(base.resolution_ratio)
-                              + ": " + failure);
+  if(!failure.empty()) failures.push_back(std::string(info.name) + " on " + where + ": " + failure);
 
   for(const std::string& quantity : study_quantities()) {
-    Study_row row = base;
+    Row row = base;
     row.quantity = quantity;
     const bool mean = quantity == "mean";
     const bool provided = failure.empty() && (info.capabilities & (mean ? provides_mean : provides_gauss));
@@ -267,7 +271,83 @@ void evaluate_estimator(const Estimator_info& info, const Mesh& mesh, Estimate_m
       truth.push_back(mean ? exact[v.idx()].mean : exact[v.idx()].gauss);
     }
     set_error_metrics(row, est, truth, iqr_factor);
-    result.rows.push_back(row);
+    rows.push_back(row);
+  }
+}
+
+/// the study of one estimator on one mesh with its defaults: one row per quantity.
+void evaluate_estimator(const Estimator_info& info, const Mesh& mesh, Estimate_map map,
+                        const std::vector<Exact_curvature>& exact, const std::vector<bool>& evaluated,
+                        Study_row base, double iqr_factor, Study_result& result)
+{
+  const std::string where = base.surface + "@" + format_number(base.resolution_ratio);
+  measure_estimator(info, mesh, map, {}, exact, evaluated, base, iqr_factor, where, result.rows, result.failures);
+}
+
+std::vector<std::string> chosen_noise_surfaces(const Study_options& options, const std::vector<std::string>& chosen)
+{
+  if(!options.noise_surfaces.empty()) return chosen_surfaces(options.noise_surfaces);
+  std::vector<std::string> surfaces;
+  for(const std::string& s : chosen)
+    if(s == "torus" || s == "franke") surfaces.push_back(s);
+  return surfaces.empty() ? chosen : surfaces;
+}
+
+/// the noise part of the study (see `Study_options::noise_levels`).
+void run_noise_study(const Study_options& options, Study_result& result)
+{
+  for(const Surface_family& family : surface_families()) {
+    if(std::find(result.noise_surfaces.begin(), result.noise_surfaces.end(), family.name) == result.noise_surfaces.end())
+      continue;
+    Mesh clean;
+    const std::vector<Exact_curvature> exact = family.make(options.noise_resolution, options.quick, options.seed, clean);
+    const std::vector<bool> evaluated = evaluated_vertices(clean, family.evaluation_window);
+    const double edge = mean_edge_length(clean);
+    std::vector<Eigen::Vector3d> normals(num_vertices(clean), Eigen::Vector3d::Zero());
+    for(Mesh::Vertex_index v : vertices(clean)) {
+      const Eigen::Vector3d n = CGAL_Head_features::internal::area_weighted_normal(v, clean, get(CGAL::vertex_point, clean));
+      if(n.norm() > 0) normals[v.idx()] = n.normalized();
+    }
+    // one draw per vertex, shared by the levels: the curves against s are not blurred by resampling
+    const std::vector<double> z = standard_normal_draws(num_vertices(clean), options.seed + 7919u);
+    Noise_row base;
+    base.surface = family.name;
+    base.resolution_ratio = result.noise_resolution_ratio;
+    base.n_vertices = num_vertices(clean);
+    base.n_evaluated = static_cast<std::size_t>(std::count(evaluated.begin(), evaluated.end(), true));
+    base.mean_edge_length = edge;
+    for(double s : result.noise_levels) {
+      Mesh mesh = clean;
+      for(Mesh::Vertex_index v : vertices(mesh)) {
+        const Eigen::Vector3d d = (s * edge * z[v.idx()]) * normals[v.idx()];
+        mesh.point(v) = mesh.point(v) + Kernel::Vector_3(d.x(), d.y(), d.z());
+      }
+      base.noise = s;
+      const std::string where = family.name + "@" + format_number(base.resolution_ratio) + " noise " + format_number(s);
+      Estimate_map map = mesh.add_property_map<Mesh::Vertex_index, Estimate>("v:hf_study_estimate").first;
+      for(const std::string& method : result.methods) {
+        const Estimator_info& info = *find_estimator(method);
+        Noise_row row = base;
+        row.method = method;
+        if(options.progress) options.progress(method + " on " + where);
+        measure_estimator(info, mesh, map, {}, exact, evaluated, row, options.outlier_iqr_factor, where,
+                          result.noise_rows, result.failures);
+        if(!options.bandwidth_sweep) continue;
+        for(const Bandwidth_sweep& sweep : study_bandwidth_sweeps()) {
+          if(sweep.method != method) continue;
+          for(double value : sweep.values) {
+            row.parameter = sweep.parameter;
+            row.value = value;
+            const std::string text = format_number(value);
+            if(options.progress) options.progress(method + " " + sweep.parameter + "=" + text + " on " + where);
+            measure_estimator(info, mesh, map, {{sweep.parameter, text}}, exact, evaluated, row,
+                              options.outlier_iqr_factor, where + " " + sweep.parameter + "=" + text,
+                              result.noise_rows, result.failures);
+          }
+        }
+      }
+      mesh.remove_property_map(map);
+    }
   }
 }
 
@@ -412,6 +492,140 @@ void write_markdown(const Study_result& r, std::ostream& out)
   }
 }
 
+const Noise_row* find_noise_row(const Study_result& r, const std::string& method, const std::string& surface, double s,
+                                const std::string& parameter, double value, const std::string& quantity)
+{
+  for(const Noise_row& row : r.noise_rows)
+    if(row.method == method && row.surface == surface && row.noise == s && row.parameter == parameter
+       && row.quantity == quantity && (parameter.empty() || row.value == value))
+      return &row;
+  return nullptr;
+}
+
+void write_noise_csv(const Study_result& r, std::ostream& out)
+{
+  out << "method,surface,resolution_ratio,n_vertices,mean_edge_length,noise,parameter,value,quantity,l1,correlation,"
+         "l1_trimmed,correlation_trimmed,n_outliers,n_invalid,seconds,n_evaluated\n";
+  for(const Noise_row& row : r.noise_rows)
+    out << row.method << ',' << row.surface << ',' << format_number(row.resolution_ratio) << ',' << row.n_vertices
+        << ',' << format_number(row.mean_edge_length, 8) << ',' << format_number(row.noise) << ','
+        << (row.parameter.empty() ? "default" : row.parameter) << ','
+        << (row.parameter.empty() ? "" : format_number(row.value)) << ',' << row.quantity << ','
+        << format_number(row.l1, 8) << ',' << format_number(row.correlation, 8) << ','
+        << format_number(row.l1_trimmed, 8) << ',' << format_number(row.correlation_trimmed, 8) << ','
+        << row.n_outliers << ',' << row.n_invalid << ',' << format_number(row.seconds, 4) << ',' << row.n_evaluated
+        << '\n';
+}
+
+void write_noise_markdown(const Study_result& r, std::ostream& out)
+{
+  if(r.noise_levels.empty()) return;
+  out << "## Noise\n\nEvery vertex moved along its normal by N(0, (s e)^2), e the mean edge length, at ratio "
+      << format_number(r.noise_resolution_ratio) << ". L1 error with the defaults (correlation in brackets).\n\n";
+  for(const std::string& quantity : study_quantities()) {
+    const std::string q = quantity_symbol(quantity);
+    for(const std::string& surface : r.noise_surfaces) {
+      out << "### " << q << " on " << surface << " against s\n\n| method |";
+      for(double s : r.noise_levels) out << " s = " << format_number(s) << " |";
+      out << "\n|---|";
+      for(std::size_t i = 0; i < r.noise_levels.size(); ++i) out << "---|";
+      out << "\n";
+      for(const std::string& method : r.methods) {
+        out << "| " << method << " |";
+        for(double s : r.noise_levels) {
+          const Noise_row* row = find_noise_row(r, method, surface, s, "", 0, quantity);
+          out << ' ' << format_cell(row ? row->l1 : nan_value) << " (" << format_cell(row ? row->correlation : nan_value, 2)
+              << ") |";
+        }
+        out << "\n";
+      }
+      out << "\n";
+    }
+  }
+  bool any_sweep = false;
+  for(const Noise_row& row : r.noise_rows) any_sweep = any_sweep || !row.parameter.empty();
+  if(!any_sweep) return;
+  out << "## Bandwidth\n\nL1 error of the fitting estimators with one scale parameter set (the others at their "
+         "defaults), per noise level s; `default` is the estimator's own choice.\n\n";
+  for(const std::string& quantity : study_quantities())
+    for(const std::string& surface : r.noise_surfaces)
+      for(const Bandwidth_sweep& sweep : study_bandwidth_sweeps()) {
+        if(std::find(r.methods.begin(), r.methods.end(), sweep.method) == r.methods.end()) continue;
+        out << "### " << quantity_symbol(quantity) << " on " << surface << ": " << sweep.method << " against "
+            << sweep.parameter << "\n\n| " << sweep.parameter << " |";
+        for(double s : r.noise_levels) out << " s = " << format_number(s) << " |";
+        out << "\n|---|";
+        for(std::size_t i = 0; i < r.noise_levels.size(); ++i) out << "---|";
+        out << "\n";
+        auto line = [&](const std::string& label, const std::string& parameter, double value) {
+          out << "| " << label << " |";
+          for(double s : r.noise_levels) {
+            const Noise_row* row = find_noise_row(r, sweep.method, surface, s, parameter, value, quantity);
+            out << ' ' << format_cell(row ? row->l1 : nan_value) << " |";
+          }
+          out << "\n";
+        };
+        line("default", "", 0);
+        for(double value : sweep.values) line(format_number(value), sweep.parameter, value);
+        out << "\n";
+      }
+}
+
+/// L1 against s with the defaults, one panel per noise surface.
+std::vector<render::Plot_panel> noise_panels(const Study_result& r, const std::string& quantity)
+{
+  std::vector<render::Plot_panel> panels;
+  for(const std::string& surface : r.noise_surfaces) {
+    render::Plot_panel panel;
+    panel.title = surface + " @" + format_number(r.noise_resolution_ratio);
+    panel.x_label = "noise s (sigma / mean edge)";
+    panel.y_label = "L1 error of " + quantity_symbol(quantity);
+    panel.log_x = false;
+    for(const std::string& method : r.methods) {
+      render::Plot_series series;
+      series.label = method;
+      for(double s : r.noise_levels)
+        if(const Noise_row* row = find_noise_row(r, method, surface, s, "", 0, quantity))
+          if(std::isfinite(row->l1) && row->l1 > 0) {
+            series.x.push_back(s);
+            series.y.push_back(row->l1);
+          }
+      if(!series.x.empty()) panel.series.push_back(std::move(series));
+    }
+    panels.push_back(std::move(panel));
+  }
+  return panels;
+}
+
+/// L1 against the swept parameter, one panel per noise surface and fitting estimator, one curve
+/// per noise level.
+std::vector<render::Plot_panel> bandwidth_panels(const Study_result& r, const std::string& quantity)
+{
+  std::vector<render::Plot_panel> panels;
+  for(const std::string& surface : r.noise_surfaces)
+    for(const Bandwidth_sweep& sweep : study_bandwidth_sweeps()) {
+      if(std::find(r.methods.begin(), r.methods.end(), sweep.method) == r.methods.end()) continue;
+      render::Plot_panel panel;
+      panel.title = sweep.method + " on " + surface;
+      panel.x_label = sweep.parameter;
+      panel.y_label = "L1 error of " + quantity_symbol(quantity);
+      panel.log_x = false;
+      for(double s : r.noise_levels) {
+        render::Plot_series series;
+        series.label = "s = " + format_number(s);
+        for(double value : sweep.values)
+          if(const Noise_row* row = find_noise_row(r, sweep.method, surface, s, sweep.parameter, value, quantity))
+            if(std::isfinite(row->l1) && row->l1 > 0) {
+              series.x.push_back(value);
+              series.y.push_back(row->l1);
+            }
+        if(!series.x.empty()) panel.series.push_back(std::move(series));
+      }
+      if(!panel.series.empty()) panels.push_back(std::move(panel));
+    }
+  return panels;
+}
+
 std::vector<render::Plot_panel> error_panels(const Study_result& r, const std::string& quantity)
 {
   std::vector<render::Plot_panel> panels;
@@ -446,6 +660,29 @@ const std::vector<std::string>& study_surface_names()
     return n;
   }();
   return names;
+}
+
+const std::vector<Bandwidth_sweep>& study_bandwidth_sweeps()
+{
+  static const std::vector<Bandwidth_sweep> sweeps{
+    {"jet", "rings", {2, 3, 4, 6, 8, 10}},
+    {"mls", "rings", {2, 3, 4, 6, 8, 10}},
+    {"icc", "ball_radius_factor", {1, 2, 3, 4, 6}},
+  };
+  return sweeps;
+}
+
+std::vector<double> standard_normal_draws(std::size_t n, unsigned seed)
+{
+  std::mt19937 random(seed);
+  const auto uniform = [&random] { return (double(random()) + 0.5) / 4294967296.0; };  // in (0, 1)
+  std::vector<double> z(n);
+  for(std::size_t i = 0; i < n; i += 2) {
+    const double radius = std::sqrt(-2 * std::log(uniform())), angle = 2 * M_PI * uniform();
+    z[i] = radius * std::cos(angle);
+    if(i + 1 < n) z[i + 1] = radius * std::sin(angle);
+  }
+  return z;
 }
 
 const std::vector<std::string>& study_quantities()
@@ -533,6 +770,16 @@ Study_result run_estimator_study(const Study_options& options)
     }
   }
   compute_convergence(result);
+  for(double s : options.noise_levels)
+    if(!(s >= 0) || !std::isfinite(s)) throw Invalid_input("compare: noise levels must be finite and >= 0");
+  if(options.noise_resolution >= number_of_resolutions)
+    throw Invalid_input("compare: the noise resolution must be 0.." + std::to_string(number_of_resolutions - 1));
+  result.noise_levels = options.noise_levels;
+  if(!result.noise_levels.empty()) {
+    result.noise_surfaces = chosen_noise_surfaces(options, result.surfaces);
+    result.noise_resolution_ratio = result.resolution_ratios[options.noise_resolution];
+    run_noise_study(options, result);
+  }
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return result;
 }
@@ -546,12 +793,29 @@ Study_files write_study_outputs(const Study_result& result, const std::filesyste
   files.markdown = output / "study.md";
   write_file_atomically(files.csv, [&](std::ostream& out) { write_csv(result, out); }, false);
   write_file_atomically(files.convergence, [&](std::ostream& out) { write_convergence_csv(result, out); }, false);
-  write_file_atomically(files.markdown, [&](std::ostream& out) { write_markdown(result, out); }, false);
+  write_file_atomically(files.markdown, [&](std::ostream& out) {
+    write_markdown(result, out);
+    write_noise_markdown(result, out);
+  }, false);
   for(const std::string& quantity : study_quantities()) {
     const std::filesystem::path plot = output / ("error_" + quantity + ".png");
     // four columns: seven panels fill two rows of a screen-shaped figure of about 100 kB
     render::save_plot_png(plot, error_panels(result, quantity), 4, 340, 260);
     files.plots.push_back(plot);
+  }
+  if(!result.noise_levels.empty() && !result.noise_rows.empty()) {
+    files.noise = output / "noise.csv";
+    write_file_atomically(files.noise, [&](std::ostream& out) { write_noise_csv(result, out); }, false);
+    for(const std::string& quantity : study_quantities()) {
+      const std::filesystem::path plot = output / ("noise_" + quantity + ".png");
+      render::save_plot_png(plot, noise_panels(result, quantity), 2, 420, 320);
+      files.plots.push_back(plot);
+      const auto panels = bandwidth_panels(result, quantity);
+      if(panels.empty()) continue;
+      const std::filesystem::path sweep_plot = output / ("bandwidth_" + quantity + ".png");
+      render::save_plot_png(sweep_plot, panels, 3, 340, 260);
+      files.plots.push_back(sweep_plot);
+    }
   }
   return files;
 }

@@ -29,8 +29,45 @@ struct Study_options {
   unsigned seed = 2017;
   /// an error beyond Q3 + factor * IQR of the method's errors on that mesh is an outlier
   double outlier_iqr_factor = 3;
+  /// the noise part: every vertex of the clean mesh is moved along its (area-weighted) normal by
+  /// s * e * z, e the mesh's mean edge length and z ~ N(0, 1) drawn once per vertex from `seed`
+  /// (the same z at every level), for each s here; empty: no noise part
+  std::vector<double> noise_levels{0, 0.02, 0.05, 0.1, 0.2};
+  /// the surfaces of the noise part; empty: those of torus and franke that are chosen, or the
+  /// chosen surfaces if neither is
+  std::vector<std::string> noise_surfaces;
+  /// the resolution of the noise part: 0 (coarsest) .. 3 (finest, the default)
+  unsigned noise_resolution = 3;
+  /// at every noise level, also run each fitting estimator at each value of its scale parameter
+  /// (`study_bandwidth_sweeps()`)
+  bool bandwidth_sweep = true;
   /// called with a short description before each estimator run (may be empty)
   std::function<void(const std::string&)> progress;
+};
+
+/// a scale parameter of a fitting estimator and the values the bandwidth sweep gives it.
+struct Bandwidth_sweep {
+  std::string method, parameter;
+  std::vector<double> values;
+};
+
+/// the sweeps: jet and mls over `rings`, icc over `ball_radius_factor`.
+const std::vector<Bandwidth_sweep>& study_bandwidth_sweeps();
+
+/// one line of noise.csv: an estimator on one noisy mesh, for one quantity; `parameter` is empty
+/// for the estimator's defaults, else the swept parameter set to `value`.
+struct Noise_row {
+  std::string method, surface;
+  double resolution_ratio = 0;
+  std::size_t n_vertices = 0, n_evaluated = 0;
+  double mean_edge_length = 0;
+  double noise = 0;              ///< s: the normal displacement's standard deviation / mean edge length
+  std::string parameter;         ///< "" (defaults), "rings", "ball_radius_factor"
+  double value = std::numeric_limits<double>::quiet_NaN();
+  std::string quantity;
+  double l1 = 0, correlation = 0, l1_trimmed = 0, correlation_trimmed = 0;
+  std::size_t n_outliers = 0, n_invalid = 0;
+  double seconds = 0;
 };
 
 /// one line of study.csv: an estimator on one mesh, for one quantity ("mean" or "gaussian").
@@ -65,6 +102,10 @@ struct Study_result {
   std::vector<double> resolution_ratios;
   std::vector<Study_row> rows;                ///< method x surface x resolution x quantity
   std::vector<Convergence_row> convergence;   ///< method x surface x quantity
+  std::vector<double> noise_levels;           ///< the noise part's s values (empty: none)
+  std::vector<std::string> noise_surfaces;
+  double noise_resolution_ratio = 0;
+  std::vector<Noise_row> noise_rows;          ///< surface x s x (method defaults, sweeps) x quantity
   std::vector<std::string> failures;          ///< estimator runs that threw, "method on surface@ratio: what"
   double seconds = 0;
 };
@@ -114,12 +155,17 @@ Study_result run_estimator_study(const Study_options& options = {});
 
 /// the files `write_study_outputs()` wrote.
 struct Study_files {
-  std::filesystem::path csv, convergence, markdown;
+  std::filesystem::path csv, convergence, markdown, noise;  ///< noise: empty without a noise part
   std::vector<std::filesystem::path> plots;
 };
 
+/// returns n independent N(0, 1) draws: Box-Muller on std::mt19937(seed), the same on every
+/// platform (unlike std::normal_distribution).
+std::vector<double> standard_normal_draws(std::size_t n, unsigned seed);
+
 /// writes study.csv, convergence.csv, study.md and error_<quantity>.png into `directory`
-/// (created if missing), each atomically; throws `Io_error`.
+/// (created if missing), and with a noise part noise.csv, noise_<quantity>.png and
+/// bandwidth_<quantity>.png, each atomically; throws `Io_error`.
 Study_files write_study_outputs(const Study_result& result, const std::filesystem::path& directory);
 
 } // namespace study

@@ -9,6 +9,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -32,9 +33,37 @@ const Study_result& quick_study()
   static const Study_result result = [] {
     HF::study::Study_options options;
     options.quick = true;
+    options.noise_levels.clear();  // the noise part has its own study below
     return HF::study::run_estimator_study(options);
   }();
   return result;
+}
+
+/// the noise part alone: a one-ring scheme and the fitting estimators, two levels, on the
+/// second-finest quick meshes of the two default noise surfaces
+const Study_result& noise_study()
+{
+  static const Study_result result = [] {
+    HF::study::Study_options options;
+    options.quick = true;
+    options.methods = {"meyer", "jet", "mls", "icc"};
+    options.surfaces = {"franke", "torus", "sphere"};
+    options.noise_levels = {0, 0.1};
+    options.noise_resolution = 2;
+    return HF::study::run_estimator_study(options);
+  }();
+  return result;
+}
+
+const HF::study::Noise_row& noise_row_of(const Study_result& r, const std::string& method, const std::string& surface,
+                                         double s, const std::string& parameter, double value,
+                                         const std::string& quantity)
+{
+  for(const auto& row : r.noise_rows)
+    if(row.method == method && row.surface == surface && row.noise == s && row.parameter == parameter
+       && row.quantity == quantity && (parameter.empty() || row.value == value))
+      return row;
+  throw std::runtime_error("no noise row " + method + " " + surface + " " + std::to_string(s) + " " + parameter);
 }
 
 fs::path fresh_directory(const std::string& name)
@@ -206,7 +235,79 @@ TEST(EstimatorStudy, CsvHasEveryRowAndNoMissingErrorForProvidedQuantities)
   EXPECT_GT(fs::file_size(files.markdown), 1000u);
   ASSERT_EQ(files.plots.size(), 2u);
   for(const auto& plot : files.plots) EXPECT_TRUE(is_png(plot)) << plot;
+  EXPECT_TRUE(files.noise.empty());
   fs::remove_all(dir);
+}
+
+TEST(EstimatorStudyNoise, NoiseCsvHasTheDefaultsAndEverySweepValue)
+{
+  const Study_result& r = noise_study();
+  EXPECT_TRUE(r.failures.empty()) << r.failures.front();
+  const fs::path dir = fresh_directory("noise_csv");
+  const auto files = HF::study::write_study_outputs(r, dir);
+  // error_*, noise_* and bandwidth_* for H and K
+  ASSERT_EQ(files.plots.size(), 6u);
+  for(const auto& plot : files.plots) EXPECT_TRUE(is_png(plot)) << plot;
+  // noise.csv: per surface and level, every method's defaults plus every sweep value
+  const auto noise = read_csv(files.noise);
+  ASSERT_FALSE(noise.empty());
+  EXPECT_EQ(noise[0][5], "noise");
+  EXPECT_EQ(noise[0][6], "parameter");
+  std::size_t per_level = r.methods.size();
+  for(const auto& sweep : HF::study::study_bandwidth_sweeps())
+    if(std::find(r.methods.begin(), r.methods.end(), sweep.method) != r.methods.end()) per_level += sweep.values.size();
+  EXPECT_EQ(noise.size() - 1, per_level * r.noise_levels.size() * r.noise_surfaces.size() * 2);
+  fs::remove_all(dir);
+}
+
+TEST(EstimatorStudyNoise, DrawsAreStandardNormalAndReproducible)
+{
+  const std::vector<double> z = HF::study::standard_normal_draws(20001, 5);
+  double sum = 0, squares = 0;
+  for(double x : z) {
+    sum += x;
+    squares += x * x;
+  }
+  const double mean = sum / z.size(), variance = squares / z.size() - mean * mean;
+  // standard errors: 1/sqrt(n) = 0.007 for the mean, sqrt(2/n) = 0.01 for the variance
+  EXPECT_NEAR(mean, 0.0, 0.03);
+  EXPECT_NEAR(variance, 1.0, 0.04);
+  EXPECT_EQ(HF::study::standard_normal_draws(7, 5), HF::study::standard_normal_draws(7, 5));
+  EXPECT_NE(HF::study::standard_normal_draws(7, 5), HF::study::standard_normal_draws(7, 6));
+}
+
+TEST(EstimatorStudyNoise, NoiseHurtsTheOneRingSchemesAndTheSurfacesDefaultToTorusAndFranke)
+{
+  const Study_result& r = noise_study();
+  ASSERT_EQ(r.noise_surfaces, (std::vector<std::string>{"franke", "torus"}));
+  EXPECT_EQ(r.noise_resolution_ratio, 0.25);
+  if(!is_registered("meyer")) GTEST_SKIP() << "meyer not registered";
+  for(const std::string& surface : r.noise_surfaces)
+    for(const std::string& quantity : HF::study::study_quantities()) {
+      const double clean = noise_row_of(r, "meyer", surface, 0, "", 0, quantity).l1;
+      const double noisy = noise_row_of(r, "meyer", surface, 0.1, "", 0, quantity).l1;
+      // s = 0 is the clean mesh of the main study
+      EXPECT_NEAR(clean, row_of(r, "meyer", surface, 0.25, quantity).l1, 1e-12 * clean) << surface << " " << quantity;
+      // the one-ring K divides the displacement by e^2: 0.1 e of noise is an O(1) error
+      EXPECT_GT(noisy, 2 * clean) << surface << " " << quantity;
+    }
+}
+
+TEST(EstimatorStudyNoise, LargerScalesResistNoise)
+{
+  // bias against variance: under noise the fourth swept scale beats the smallest one
+  const Study_result& r = noise_study();
+  std::size_t checked = 0;
+  for(const auto& sweep : HF::study::study_bandwidth_sweeps()) {
+    if(!is_registered(sweep.method)) continue;
+    for(const std::string& surface : r.noise_surfaces) {
+      const double small = noise_row_of(r, sweep.method, surface, 0.1, sweep.parameter, sweep.values.front(), "gaussian").l1;
+      const double large = noise_row_of(r, sweep.method, surface, 0.1, sweep.parameter, sweep.values[3], "gaussian").l1;
+      EXPECT_LT(large, small) << sweep.method << " on " << surface;
+      ++checked;
+    }
+  }
+  if(checked == 0) GTEST_SKIP() << "no fitting estimator registered";
 }
 
 TEST(EstimatorStudy, ResolutionsHalveTheEdgeLength)
@@ -309,6 +410,27 @@ TEST(EstimatorStudyCli, CompareQuickWritesTheStudyFiles)
   EXPECT_TRUE(is_png(dir / "error_gaussian.png"));
   // 2 methods x 2 surfaces x 4 resolutions x 2 quantities, and the header
   EXPECT_EQ(read_csv(dir / "study.csv").size(), 1u + 2 * 2 * 4 * 2);
+  // neither torus nor franke chosen: the noise part runs on the chosen surfaces, 5 levels
+  EXPECT_EQ(read_csv(dir / "noise.csv").size(), 1u + 2 * 2 * 5 * 2);
+  EXPECT_TRUE(is_png(dir / "noise_gaussian.png"));
+  EXPECT_FALSE(fs::exists(dir / "bandwidth_gaussian.png"));  // no fitting estimator chosen
+  fs::remove_all(dir);
+}
+
+TEST(EstimatorStudyCli, NoiseNoneWritesNoNoiseFiles)
+{
+  const fs::path dir = fresh_directory("cli_no_noise");
+  const std::string command = std::string("\"") + HF_CLI_PATH + "\" compare --quick --quiet --methods gb1 "
+                              "--surfaces sphere --noise none -o \"" + dir.string() + "\" > /dev/null 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  EXPECT_TRUE(fs::exists(dir / "study.csv"));
+  EXPECT_FALSE(fs::exists(dir / "noise.csv"));
+  EXPECT_FALSE(fs::exists(dir / "noise_mean.png"));
+  const std::string bad = std::string("\"") + HF_CLI_PATH + "\" compare --quick --quiet --noise 0,-1 -o \""
+                          + dir.string() + "\" > /dev/null 2>&1";
+  const int status = std::system(bad.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
   fs::remove_all(dir);
 }
 
