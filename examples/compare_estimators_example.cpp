@@ -28,10 +28,17 @@ int main(int argc, char** argv)
   std::string output = "compare_estimators_output";
   HF::study::Study_options options;
   options.quick = true;
+  // the quick run keeps a small noise part (two levels, no sweep); --full runs all of it
+  options.noise_levels = {0, 0.1};
+  options.bandwidth_sweep = false;
   std::string terrain;
   for(int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if(arg == "--full") options.quick = false;
+    if(arg == "--full") {
+      options.quick = false;
+      options.noise_levels = HF::study::Study_options().noise_levels;
+      options.bandwidth_sweep = true;
+    }
     else if(arg == "--terrain" && i + 1 < argc) terrain = argv[++i];
     else output = arg;
   }

@@ -4,6 +4,7 @@
 #include <CGAL_Head_features/Estimator_registry.h>
 #include <CGAL_Head_features/exceptions.h>
 #include <CGAL_Head_features/internal/fitting.h>
+#include <CGAL_Head_features/curvature/jet_fitting_curvatures.h>
 #include <CGAL_Head_features/study/analytic_surfaces.h>
 
 #include "atomic_output.h"
@@ -323,6 +324,9 @@ void run_noise_study(const Study_options& options, Study_result& result)
         mesh.point(v) = mesh.point(v) + Kernel::Vector_3(d.x(), d.y(), d.z());
       }
       base.noise = s;
+      const auto scale = CGAL_Head_features::internal::estimate_noise_and_curvature_scale(mesh, CGAL::parameters::default_values());
+      base.noise_estimate = scale.rho;
+      base.curvature_scale = scale.t;
       const std::string where = family.name + "@" + format_number(base.resolution_ratio) + " noise " + format_number(s);
       Estimate_map map = mesh.add_property_map<Mesh::Vertex_index, Estimate>("v:hf_study_estimate").first;
       for(const std::string& method : result.methods) {
@@ -505,7 +509,7 @@ const Noise_row* find_noise_row(const Study_result& r, const std::string& method
 void write_noise_csv(const Study_result& r, std::ostream& out)
 {
   out << "method,surface,resolution_ratio,n_vertices,mean_edge_length,noise,parameter,value,quantity,l1,correlation,"
-         "l1_trimmed,correlation_trimmed,n_outliers,n_invalid,seconds,n_evaluated\n";
+         "l1_trimmed,correlation_trimmed,n_outliers,n_invalid,seconds,n_evaluated,noise_estimate,curvature_scale\n";
   for(const Noise_row& row : r.noise_rows)
     out << row.method << ',' << row.surface << ',' << format_number(row.resolution_ratio) << ',' << row.n_vertices
         << ',' << format_number(row.mean_edge_length, 8) << ',' << format_number(row.noise) << ','
@@ -514,7 +518,7 @@ void write_noise_csv(const Study_result& r, std::ostream& out)
         << format_number(row.l1, 8) << ',' << format_number(row.correlation, 8) << ','
         << format_number(row.l1_trimmed, 8) << ',' << format_number(row.correlation_trimmed, 8) << ','
         << row.n_outliers << ',' << row.n_invalid << ',' << format_number(row.seconds, 4) << ',' << row.n_evaluated
-        << '\n';
+        << ',' << format_number(row.noise_estimate, 4) << ',' << format_number(row.curvature_scale, 4) << '\n';
 }
 
 void write_noise_markdown(const Study_result& r, std::ostream& out)
@@ -525,7 +529,12 @@ void write_noise_markdown(const Study_result& r, std::ostream& out)
   for(const std::string& quantity : study_quantities()) {
     const std::string q = quantity_symbol(quantity);
     for(const std::string& surface : r.noise_surfaces) {
-      out << "### " << q << " on " << surface << " against s\n\n| method |";
+      out << "### " << q << " on " << surface << " against s\n\nEstimated s (the automatic scale's noise estimate):";
+      for(double s : r.noise_levels) {
+        const Noise_row* row = r.methods.empty() ? nullptr : find_noise_row(r, r.methods.front(), surface, s, "", 0, quantity);
+        out << ' ' << format_cell(row ? row->noise_estimate : nan_value);
+      }
+      out << ".\n\n| method |";
       for(double s : r.noise_levels) out << " s = " << format_number(s) << " |";
       out << "\n|---|";
       for(std::size_t i = 0; i < r.noise_levels.size(); ++i) out << "---|";
@@ -667,6 +676,7 @@ const std::vector<Bandwidth_sweep>& study_bandwidth_sweeps()
   static const std::vector<Bandwidth_sweep> sweeps{
     {"jet", "rings", {2, 3, 4, 6, 8, 10}},
     {"mls", "rings", {2, 3, 4, 6, 8, 10}},
+    {"mls", "radius_bandwidth_factor", {0.3, 0.5, 0.7, 1}},
     {"icc", "ball_radius_factor", {1, 2, 3, 4, 6}},
   };
   return sweeps;

@@ -62,6 +62,8 @@ struct Noise_row {
   std::size_t n_vertices = 0, n_evaluated = 0;
   double mean_edge_length = 0;
   double noise = 0;              ///< s: the normal displacement's standard deviation / mean edge length
+  double noise_estimate = 0;     ///< s as the fitting estimators' automatic scale estimates it from the noisy mesh
+  double curvature_scale = 0;    ///< the automatic scale's t: edge length times curvature, estimated likewise
   std::string parameter;         ///< "" (defaults), "rings", "ball_radius_factor"
   double value = std::numeric_limits<double>::quiet_NaN();
   std::string quantity;

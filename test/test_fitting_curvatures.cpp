@@ -7,6 +7,7 @@
 #include <CGAL_Head_features/curvature/jet_fitting_curvatures.h>
 #include <CGAL_Head_features/curvature/weighted_mls_curvatures.h>
 #include <CGAL_Head_features/Estimator_registry.h>
+#include <CGAL_Head_features/internal/scale_selection.h>
 #include <CGAL_Head_features/study/analytic_surfaces.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -23,7 +24,9 @@
 #include <functional>
 #include <map>
 #include <queue>
+#include <random>
 #include <set>
+#include <sstream>
 #include <tuple>
 #include <vector>
 
@@ -62,11 +65,13 @@ Runner jet(unsigned rings, unsigned degree, unsigned threads = 1)
   };
 }
 
+/// the seed's MLS: a Gaussian of one mean edge (`edge_bandwidth`) on the given ring
 Runner mls(unsigned rings, unsigned degree, unsigned threads = 1)
 {
   return [=](const Mesh& m, auto map) {
     HF::Weighted_mls_options o;
     o.rings = rings;
+    o.edge_bandwidth = true;
     o.degree = degree;
     o.threads = threads;
     return HF::compute_weighted_mls_curvatures(m, map, o);
@@ -666,3 +671,181 @@ TEST(CorrectedCurvatures, SphereMeasuresGiveExactCurvatureWithExactNormals)
 }
 
 } // namespace
+
+// ------------------------------------------------------------------------------------------------
+// the automatic scale: noise estimate, rules, and what they buy under noise
+
+namespace {
+
+double mesh_mean_edge(const Mesh& m)
+{
+  double sum = 0;
+  for(auto e : m.edges()) sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(m.point(m.vertex(e, 0)), m.point(m.vertex(e, 1)))));
+  return sum / double(m.number_of_edges());
+}
+
+/// every vertex moved along its area-weighted normal by N(0, (s e)^2), e the mean edge length
+void add_normal_noise(Mesh& m, double s, unsigned seed)
+{
+  const double sigma = s * mesh_mean_edge(m);
+  std::mt19937 random(seed);
+  std::normal_distribution<double> normal(0.0, sigma);
+  std::vector<Eigen::Vector3d> normals(m.num_vertices());
+  for(V v : m.vertices()) normals[v.idx()] = HF::internal::area_weighted_normal(v, m, m.points()).normalized();
+  for(V v : m.vertices()) {
+    const Eigen::Vector3d d = normal(random) * normals[v.idx()];
+    m.point(v) = m.point(v) + K::Vector_3(d.x(), d.y(), d.z());
+  }
+}
+
+Runner jet_defaults()
+{
+  return [](const Mesh& m, auto map) { return HF::compute_jet_fitting_curvatures(m, map); };
+}
+Runner mls_defaults()
+{
+  return [](const Mesh& m, auto map) { return HF::compute_weighted_mls_curvatures(m, map); };
+}
+
+} // namespace
+
+TEST(ScaleSelection, NoiseEstimateRecoversTheNoiseLevel)
+{
+  // a jittered planar TIN: no curvature, so the residual is the noise alone
+  for(double s : {0.02, 0.1, 0.2}) {
+    Mesh plane = grid_mesh(40, [](double, double) { return 0.0; });
+    add_normal_noise(plane, s, 11);
+    const double rho = HF::internal::estimate_noise_ratio(plane, plane.points());
+    // the median of ~1600 residuals has a relative standard error of ~3%; the constant is
+    // calibrated to 1 within ~10% (irregular rings)
+    EXPECT_NEAR(rho, s, 0.15 * s) << "s = " << s;
+  }
+  // clean curved meshes sit below the clean threshold: the residual is O(e^2) shape error, and
+  // their curvature scale t = e kappa is e / R on the sphere
+  Mesh sphere;
+  study::make_icosphere(1.0, 4, sphere);
+  EXPECT_LT(HF::internal::estimate_noise_ratio(sphere, sphere.points()), HF::internal::clean_noise_ratio);
+  const auto scale = HF::internal::estimate_noise_and_curvature_scale(sphere, CGAL::parameters::default_values());
+  EXPECT_NEAR(scale.t, mesh_mean_edge(sphere), 0.1 * mesh_mean_edge(sphere));
+  Mesh tin;
+  study::make_height_field_mesh(study::franke_height_field(), 48, 1.0, 3, tin);
+  EXPECT_LT(HF::internal::estimate_noise_ratio(tin, tin.points()), HF::internal::clean_noise_ratio);
+  // the per-vertex query sees the same level from the 2-ring around one vertex (~19 residuals)
+  Mesh noisy = grid_mesh(30, [](double, double) { return 0.0; });
+  add_normal_noise(noisy, 0.1, 12);
+  std::vector<double> near;
+  for(V v : noisy.vertices())
+    if(!noisy.is_border(v)) near.push_back(HF::internal::estimate_noise_ratio_near(v, noisy, noisy.points()));
+  EXPECT_NEAR(percentile(near, 0.5), 0.1, 0.02);
+}
+
+TEST(ScaleSelection, RulesGrowWithNoiseFromTheCleanScale)
+{
+  using namespace HF::internal;
+  // the study's finest torus has t = e kappa ~ 0.15
+  EXPECT_EQ(automatic_jet_rings(0, 0.15), 2u);
+  EXPECT_EQ(automatic_jet_rings(clean_noise_ratio, 0.15), 2u);
+  EXPECT_EQ(automatic_jet_rings(0.02, 0.15), 4u);
+  EXPECT_EQ(automatic_jet_rings(0.05, 0.15), 6u);
+  EXPECT_EQ(automatic_jet_rings(0.1, 0.15), 6u);
+  EXPECT_EQ(automatic_jet_rings(0.2, 0.15), 7u);
+  EXPECT_EQ(automatic_jet_rings(100, 0.01), 12u);
+  EXPECT_EQ(automatic_jet_rings(0.1, std::numeric_limits<double>::quiet_NaN()), 2u);  // no curvature scale
+  EXPECT_DOUBLE_EQ(automatic_ball_radius_factor(0, 0.15), 1.0);
+  EXPECT_NEAR(automatic_ball_radius_factor(0.1, 0.15), 6.4, 0.1);
+  EXPECT_DOUBLE_EQ(automatic_mls_width(0), 0.3);
+  EXPECT_DOUBLE_EQ(automatic_mls_width(0.5), 1.0);
+  for(double rho = 0; rho < 0.3; rho += 0.01) {
+    // more noise: larger scales; a coarser mesh against its curvature (larger t): smaller ones
+    EXPECT_LE(automatic_jet_rings(rho, 0.15), automatic_jet_rings(rho + 0.01, 0.15));
+    EXPECT_GE(automatic_jet_rings(rho, 0.15), automatic_jet_rings(rho, 0.3));
+    EXPECT_LE(automatic_ball_radius_factor(rho, 0.15), automatic_ball_radius_factor(rho + 0.01, 0.15));
+    EXPECT_LE(automatic_mls_width(rho), automatic_mls_width(rho + 0.01));
+  }
+}
+
+TEST(ScaleSelection, AutomaticScaleConvergesAtSecondOrderOnCleanSurfaces)
+{
+  // clean input: the automatic scale is the 2-ring (and icc's ball of one edge), so the cubic
+  // fits keep their O(h^(d-1)) = O(h^2) bias; asserted as an observed order above 1.6 on the
+  // regular torus and on a paraboloid height field (regular grids: no sampling jitter)
+  std::array<L1_errors, 2> jet_torus, mls_torus, jet_field, mls_field;
+  for(int i = 0; i < 2; ++i) {
+    const std::size_t n = 24u << i;
+    Mesh torus;
+    const Exact exact = study::make_torus(2.0, 0.5, 4 * n, n, 0.0, 1, torus);
+    jet_torus[i] = normalised_l1(estimate(torus, jet_defaults()), exact, all_vertices(torus));
+    mls_torus[i] = normalised_l1(estimate(torus, mls_defaults()), exact, all_vertices(torus));
+    Mesh field;
+    const Exact exact_field = study::make_height_field_mesh(study::paraboloid_height_field(0.8, -0.3), 12u << i, 0.0, 1, field);
+    const auto mask = interior_mask(field);
+    jet_field[i] = normalised_l1(estimate(field, jet_defaults()), exact_field, mask);
+    mls_field[i] = normalised_l1(estimate(field, mls_defaults()), exact_field, mask);
+  }
+  const auto order = [](double coarse, double fine) { return std::log2(coarse / fine); };
+  std::printf("[ measured ] clean orders K/H: jet torus %.2f %.2f, mls torus %.2f %.2f; errors at n = 48: jet %.3g %.3g, "
+              "mls %.3g %.3g\n",
+              order(jet_torus[0].gauss, jet_torus[1].gauss), order(jet_torus[0].mean, jet_torus[1].mean),
+              order(mls_torus[0].gauss, mls_torus[1].gauss), order(mls_torus[0].mean, mls_torus[1].mean),
+              jet_torus[1].gauss, jet_torus[1].mean, mls_torus[1].gauss, mls_torus[1].mean);
+  for(const auto* e : {&jet_torus, &mls_torus}) {
+    EXPECT_GT(order((*e)[0].gauss, (*e)[1].gauss), 1.6);
+    EXPECT_GT(order((*e)[0].mean, (*e)[1].mean), 1.6);
+  }
+  // a quadric height field is inside the cubic's space: the fit is exact up to rounding and the
+  // frame (the normal is not the z axis), so only an absolute bar
+  for(const auto* e : {&jet_field, &mls_field}) {
+    EXPECT_LT((*e)[1].gauss, 1e-2);
+    EXPECT_LT((*e)[1].mean, 1e-2);
+  }
+}
+
+TEST(ScaleSelection, AutomaticScaleBeatsTheOldFixedDefaultsUnderNoise)
+{
+  // the jittered torus of the study's finest level (9216 vertices, e ~ 0.076), noise s = 0.1 along
+  // the normals
+  Mesh clean;
+  const Exact exact = study::make_torus(2.0, 0.5, 192, 48, 0.5, 3, clean);
+  Mesh noisy = clean;
+  add_normal_noise(noisy, 0.1, 5);
+  const auto mask = all_vertices(clean);
+  // the old defaults: jet and mls on the 3-ring (mls with the seed's one-edge Gaussian), icc's
+  // ball of one mean edge
+  const std::vector<std::tuple<const char*, Runner, Runner>> cases{
+    {"jet", jet_defaults(), jet(3, 3)},
+    {"mls", mls_defaults(), mls(3, 3)},
+    {"icc", icc(0.0), icc(1.0)},
+  };
+  for(const auto& [name, automatic, fixed] : cases) {
+    const L1_errors a = normalised_l1(estimate(noisy, automatic), exact, mask);
+    const L1_errors f = normalised_l1(estimate(noisy, fixed), exact, mask);
+    const L1_errors a0 = normalised_l1(estimate(clean, automatic), exact, mask);
+    const L1_errors f0 = normalised_l1(estimate(clean, fixed), exact, mask);
+    std::printf("[ measured ] %s K/H noisy: auto %.3g %.3g, fixed %.3g %.3g; clean: auto %.3g %.3g, fixed %.3g %.3g\n",
+                name, a.gauss, a.mean, f.gauss, f.mean, a0.gauss, a0.mean, f0.gauss, f0.mean);
+    EXPECT_LT(a.gauss, 0.7 * f.gauss) << name;
+    EXPECT_LT(a.mean, f.mean) << name;
+    // and without noise the automatic scale is no worse
+    EXPECT_LE(a0.gauss, 1.01 * f0.gauss) << name;
+  }
+}
+
+TEST(ScaleSelection, RegistryListsTheOptionsStructsDefaults)
+{
+  // `--list` reads the defaults from the options structs (one source of truth)
+  const auto listed = [](const char* name) { return std::string(HF::find_estimator(name)->parameters); };
+  EXPECT_NE(listed("jet").find("rings=" + std::to_string(HF::Jet_fitting_options().rings) + " "), std::string::npos);
+  EXPECT_NE(listed("mls").find("degree=" + std::to_string(HF::Weighted_mls_options().degree) + " "), std::string::npos);
+  EXPECT_NE(listed("icc").find("ball_radius_factor=0 "), std::string::npos);
+  EXPECT_NE(listed("jet").find("max_condition_number=1e8 "), std::string::npos);
+  // every listed key=value is accepted back as a parameter
+  Mesh m;
+  study::make_icosphere(1.0, 2, m);
+  auto out = m.add_property_map<V, Estimate>("v:e").first;
+  for(const HF::Estimator_info& info : HF::estimator_registry()) {
+    HF::Parameter_list parameters;
+    std::istringstream in{std::string(info.parameters)};
+    for(std::string item; in >> item;) parameters[item.substr(0, item.find('='))] = item.substr(item.find('=') + 1);
+    EXPECT_NO_THROW(HF::run_estimator(info.name, m, out, parameters)) << info.name;
+  }
+}

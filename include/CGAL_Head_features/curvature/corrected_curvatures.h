@@ -26,8 +26,10 @@ namespace CGAL_Head_features {
 /// \ingroup HF_curvature
 /// options of `compute_corrected_curvatures()`.
 struct Corrected_curvature_options {
-  /// the integration ball has radius this times the mesh's mean edge length
-  double ball_radius_factor = 1.0;
+  /// the integration ball has radius this times the mesh's mean edge length; 0 (the default):
+  /// chosen from the mesh's noise level (`automatic_ball_radius_factor`: 1 on clean meshes, 4 at
+  /// noise 0.1 mean edge)
+  double ball_radius_factor = 0;
   /// the corrected normals are the normals of a jet fit on this ring (when no `vertex_normal_map`)
   unsigned normal_rings = 2;
   /// degree of that jet fit: 3 (2, a quadric, gave 3-7x larger errors on the jittered TINs)
@@ -37,6 +39,15 @@ struct Corrected_curvature_options {
 };
 
 namespace internal {
+
+/// the ball radius factor that `ball_radius_factor = 0` chooses for noise rho (sigma / mean edge)
+/// and curvature scale t (`estimate_noise_and_curvature_scale`):
+/// `scale_for_noise_and_curvature(rho, t, 1, 3.3)`, at most 10: one mean edge on clean meshes, and
+/// e.g. 4.5 / 5.5 / 6.2 / 7.1 at rho = 0.02 / 0.05 / 0.1 / 0.2 on the study's finest torus (t = 0.15).
+inline double automatic_ball_radius_factor(double rho, double t)
+{
+  return std::min(10.0, scale_for_noise_and_curvature(rho, t, 1, 3.3));
+}
 
 /// the interpolated corrected curvature measures of one triangle with corner normals u0, u1, u2
 /// (Lachaud, Coeurjolly, Levallois, Romon 2020, the triangle formulas of §4):
@@ -129,9 +140,15 @@ Estimation_report compute_corrected_curvatures(const TriangleMesh& tm, VertexCur
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
   if(!CGAL::is_triangle_mesh(tm))
     throw Invalid_input("compute_corrected_curvatures: the mesh has non-triangular faces");
-  if(!(options.ball_radius_factor > 0) || !std::isfinite(options.ball_radius_factor))
-    throw Invalid_input("compute_corrected_curvatures: ball_radius_factor must be positive");
+  if(!(options.ball_radius_factor >= 0) || !std::isfinite(options.ball_radius_factor))
+    throw Invalid_input("compute_corrected_curvatures: ball_radius_factor must be >= 0");
   const auto vpm = Geometry::vertex_point_map(tm, np);
+  const double ball_radius_factor = options.ball_radius_factor > 0
+                                      ? options.ball_radius_factor
+                                      : [&] {
+                                          const auto scale = internal::estimate_noise_and_curvature_scale(tm, np);
+                                          return internal::automatic_ball_radius_factor(scale.rho, scale.t);
+                                        }();
 
   // 1. corrected vertex normals
   auto normals = get(CGAL::dynamic_vertex_property_t<Eigen::Vector3d>(), tm);
@@ -171,7 +188,7 @@ Estimation_report compute_corrected_curvatures(const TriangleMesh& tm, VertexCur
     edge_sum += (internal::to_eigen(get(vpm, target(e, tm))) - internal::to_eigen(get(vpm, source(e, tm)))).norm();
     ++edge_count;
   }
-  const double radius = options.ball_radius_factor * (edge_count > 0 ? edge_sum / edge_count : 0.0);
+  const double radius = ball_radius_factor * (edge_count > 0 ? edge_sum / edge_count : 0.0);
   const auto corners = [&](face_descriptor f) {
     const auto h = halfedge(f, tm);
     return std::array<vertex_descriptor, 3>{source(h, tm), target(h, tm), target(next(h, tm), tm)};

@@ -6,6 +6,7 @@
 #include <CGAL_Head_features/exceptions.h>
 #include <CGAL_Head_features/internal/eigen_helpers.h>
 #include <CGAL_Head_features/internal/fitting.h>
+#include <CGAL_Head_features/internal/scale_selection.h>
 #include <CGAL_Head_features/neighborhoods.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -28,7 +29,9 @@ namespace CGAL_Head_features {
 /// \ingroup HF_curvature
 /// options of `compute_jet_fitting_curvatures()`.
 struct Jet_fitting_options {
-  unsigned rings = 3;           ///< the k-ring that is fitted (issue: default k = 3)
+  /// the k-ring that is fitted; 0 (the default): chosen from the mesh's noise level
+  /// (`internal::automatic_jet_rings`: 2 on clean meshes, up to 6 at noise 0.2 mean edge)
+  unsigned rings = 0;
   unsigned max_rings = 6;       ///< the ring grows up to this when it has too few points
   unsigned degree_fitting = 3;  ///< d, 1..4: degree of the fitted jet
   unsigned degree_monge = 2;    ///< d', 2..4, <= d: degree of the Monge form (2 gives k1, k2, d1, d2)
@@ -206,9 +209,90 @@ inline void check_jet_fitting_options(const Jet_fitting_options& o, const char* 
   if(o.degree_monge < 2 || o.degree_monge > o.degree_fitting)
     throw Invalid_input(std::string(function) + ": degree_monge must be in 2..degree_fitting "
                         "(d' = 1 gives no curvature, Facts §2)");
-  if(o.rings < 1) throw Invalid_input(std::string(function) + ": rings must be >= 1");
   if(!(o.max_condition_number >= 1))
     throw Invalid_input(std::string(function) + ": max_condition_number must be >= 1");
+}
+
+/// the ring count of the pilot fits that measure the curvature scale: the noise-only rule
+/// `scale_for_noise(rho, 2, 2.4, 0.5)` rounded (2 clean, 4 at rho = 0.1).
+inline unsigned pilot_rings(double rho)
+{
+  return static_cast<unsigned>(std::clamp(std::round(scale_for_noise(rho, 2, 2.4, 0.5)), 2.0, 10.0));
+}
+
+/// the curvature scale t = e kappa of the surface: the 90th percentile over (at most about 2000,
+/// evenly strided, or the given) vertices of e_v max(|k1|, |k2|) of a cubic jet on the
+/// `pilot_rings(rho)`-ring, e_v the vertex's mean edge length; NaN when no fit succeeds. A high
+/// quantile, because the bias of a wide fit comes from the most curved parts (the median of a
+/// terrain with flat valleys would call for far too wide fits).
+template <class TriangleMesh, class NamedParameters, class VertexRange>
+double estimate_curvature_scale(const TriangleMesh& tm, const NamedParameters& np, double rho,
+                                const VertexRange& sample, std::size_t n_sample)
+{
+  Jet_fitting_options pilot;
+  pilot.rings = pilot_rings(rho);
+  const Jet_fitter<TriangleMesh, NamedParameters> fitter(tm, pilot, np);
+  auto state = fitter.make_state(false);
+  const std::size_t stride = std::max<std::size_t>(1, n_sample / 2000);
+  std::vector<double> scales;
+  std::size_t i = 0;
+  for(auto v : sample) {
+    if(i++ % stride != 0) continue;
+    const auto e = fitter(v, state);
+    if(!e.is_valid()) continue;
+    const double k1 = CGAL::to_double(e.k1), k2 = CGAL::to_double(e.k2);
+    scales.push_back(mean_incident_edge_length(v, tm, fitter.vpm) * std::max(std::fabs(k1), std::fabs(k2)));
+  }
+  return quantile_of(scales, 0.97);
+}
+
+/// rho (sigma / mean edge length) and t (edge length times curvature) of the whole mesh, or of the
+/// 2-ring around `*near` for a per-vertex query.
+struct Noise_and_curvature_scale {
+  double rho = 0, t = std::numeric_limits<double>::quiet_NaN();
+};
+
+template <class TriangleMesh, class NamedParameters>
+Noise_and_curvature_scale estimate_noise_and_curvature_scale(
+  const TriangleMesh& tm, const NamedParameters& np,
+  const typename boost::graph_traits<TriangleMesh>::vertex_descriptor* near = nullptr)
+{
+  const auto vpm = Mesh_geometry<TriangleMesh, NamedParameters>::vertex_point_map(tm, np);
+  Noise_and_curvature_scale s;
+  if(near) {
+    s.rho = estimate_noise_ratio_near(*near, tm, vpm);
+    Ring_scratch<TriangleMesh> scratch(tm, false);
+    std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> patch;
+    scratch.collect(*near, 2, 0, 2, patch);
+    s.t = estimate_curvature_scale(tm, np, s.rho, patch, patch.size());
+  } else {
+    s.rho = estimate_noise_ratio(tm, vpm);
+    s.t = estimate_curvature_scale(tm, np, s.rho, vertices(tm), static_cast<std::size_t>(num_vertices(tm)));
+  }
+  return s;
+}
+
+/// the ring count that `rings = 0` chooses: `scale_for_noise_and_curvature(rho, t, 2, 3.3)`
+/// rounded, at most 12: 2 rings on clean meshes (the best of the sweep on every clean mesh), and
+/// under noise the bias-variance optimum, e.g. 4 / 6 / 6 / 7 rings at rho = 0.02 / 0.05 / 0.1 / 0.2 on
+/// the study's finest torus (t = 0.15), 6 / 7 / 8 / 9 on its finest Franke TIN (t ~ 0.08).
+inline unsigned automatic_jet_rings(double rho, double t)
+{
+  return static_cast<unsigned>(std::clamp(std::round(scale_for_noise_and_curvature(rho, t, 2, 3.3)), 2.0, 12.0));
+}
+
+/// `options` with `rings = 0` resolved, from the whole mesh's noise level and curvature scale, or
+/// those around `*near` for a per-vertex query.
+template <class TriangleMesh, class NamedParameters>
+Jet_fitting_options resolve_jet_scale(
+  const Jet_fitting_options& options, const TriangleMesh& tm, const NamedParameters& np,
+  const typename boost::graph_traits<TriangleMesh>::vertex_descriptor* near = nullptr)
+{
+  if(options.rings > 0) return options;
+  Jet_fitting_options resolved = options;
+  const Noise_and_curvature_scale s = estimate_noise_and_curvature_scale(tm, np, near);
+  resolved.rings = automatic_jet_rings(s.rho, s.t);
+  return resolved;
 }
 
 } // namespace internal
@@ -245,7 +329,7 @@ Estimation_report compute_jet_fitting_curvatures(const TriangleMesh& tm, VertexC
     throw Invalid_input("compute_jet_fitting_curvatures: the mesh has non-triangular faces");
   internal::check_jet_fitting_options(options, "compute_jet_fitting_curvatures");
   using Fitter = internal::Jet_fitter<TriangleMesh, NamedParameters>;
-  const Fitter fitter(tm, options, np);
+  const Fitter fitter(tm, internal::resolve_jet_scale(options, tm, np), np);
   return internal::for_each_vertex_estimate<typename Fitter::GT>(
     tm, curvatures, options.threads, [&] { return fitter.make_state(); },
     [&](typename Fitter::vertex_descriptor v, typename Fitter::State& s) { return fitter(v, s); });
@@ -259,7 +343,7 @@ auto jet_fitting_curvatures_at(typename boost::graph_traits<TriangleMesh>::verte
                                const NamedParameters& np = CGAL::parameters::default_values())
 {
   internal::check_jet_fitting_options(options, "jet_fitting_curvatures_at");
-  const internal::Jet_fitter<TriangleMesh, NamedParameters> fitter(tm, options, np);
+  const internal::Jet_fitter<TriangleMesh, NamedParameters> fitter(tm, internal::resolve_jet_scale(options, tm, np, &v), np);
   auto state = fitter.make_state(false);
   return fitter(v, state);
 }

@@ -3,9 +3,11 @@
 #define CGAL_HEAD_FEATURES_WEIGHTED_MLS_CURVATURES_H
 
 #include <CGAL_Head_features/curvature/Curvature_estimate.h>
+#include <CGAL_Head_features/curvature/jet_fitting_curvatures.h>
 #include <CGAL_Head_features/exceptions.h>
 #include <CGAL_Head_features/internal/eigen_helpers.h>
 #include <CGAL_Head_features/internal/fitting.h>
+#include <CGAL_Head_features/internal/scale_selection.h>
 #include <CGAL_Head_features/neighborhoods.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -20,11 +22,19 @@ namespace CGAL_Head_features {
 /// \ingroup HF_curvature
 /// options of `compute_weighted_mls_curvatures()`.
 struct Weighted_mls_options {
-  unsigned rings = 3;           ///< the k of the k-neighbourhood (seed 000: "we usually use 3")
+  /// the k of the k-neighbourhood; 0 (the default): chosen from the mesh's noise level
+  /// (`internal::automatic_mls_rings`; 2 rings on clean meshes, more with noise). The seed used 3.
+  unsigned rings = 0;
   unsigned max_rings = 6;       ///< the ring grows up to this when it has too few points
   unsigned degree = 3;          ///< polynomial degree: 3 in the seed; 2 and 4 are offered too
   unsigned extra_points = 3;    ///< require (d+1)(d+2)/2 + extra_points points (10 + 3 for d = 3)
-  double bandwidth_factor = 1;  ///< h = this times the mean 1-ring edge length (1 in the seed)
+  /// h = this times the radius of the neighbourhood (the largest distance of its points from the
+  /// vertex), so that the Gaussian widens with the ring; 0 (the default): chosen from the noise
+  /// level (`internal::automatic_mls_width`, 0.3 clean to 1 at noise 0.2 mean edge)
+  double radius_bandwidth_factor = 0;
+  /// `true`: the seed's fixed width instead, h = `bandwidth_factor` times the mean 1-ring edge length
+  bool edge_bandwidth = false;
+  double bandwidth_factor = 1;  ///< with `edge_bandwidth`: h = this times the mean 1-ring edge length (1 in the seed)
   /// fits whose weighted design matrix has a larger (estimated) condition number are rejected
   double max_condition_number = 1e7;
   bool skip_boundary = false;   ///< `true`: border vertices get status `boundary` and NaN
@@ -82,7 +92,8 @@ struct Weighted_mls_fitter {
     // seed 000 §3.1.2: the reference plane H through v_i, orthogonal to the averaged normal
     const Eigen::Vector3d n = reference_normal(v, tm, vpm, np);
     const double n_norm = n.norm();
-    double h = options.bandwidth_factor * mean_incident_edge_length(v, tm, vpm);
+    const bool width_from_radius = !options.edge_bandwidth;
+    double h = width_from_radius ? 1.0 : options.bandwidth_factor * mean_incident_edge_length(v, tm, vpm);
     if(!(n_norm > 0) || !std::isfinite(n_norm) || !(h > 0) || !std::isfinite(h)) {
       e.status = Estimate_status::degenerate_neighborhood;
       return e;
@@ -103,6 +114,15 @@ struct Weighted_mls_fitter {
         e.status = Estimate_status::insufficient_points;
         return e;
       }
+      if(width_from_radius) {
+        double radius2 = 0;
+        for(vertex_descriptor w : state.ring) radius2 = std::max(radius2, (to_eigen(get(vpm, w)) - origin).squaredNorm());
+        h = options.radius_bandwidth_factor * std::sqrt(radius2);
+        if(!(h > 0) || !std::isfinite(h)) {
+          e.status = Estimate_status::degenerate_neighborhood;
+          return e;
+        }
+      }
       // coordinates and heights in units of h keep the normal matrix O(1); theta = exp(-d^2/h^2)
       const double inv_h = 1.0 / h;
       fit.reset();
@@ -121,7 +141,7 @@ struct Weighted_mls_fitter {
         return e;
       }
       min_rings = k + 1;
-      h *= 2;
+      if(!width_from_radius) h *= 2;  // the radius grows with the ring by itself
     }
     // F = z - p(x, y) at the origin: p's derivatives there are its low-order coefficients
     const auto& c = fit.coefficients();
@@ -139,11 +159,35 @@ inline void check_weighted_mls_options(const Weighted_mls_options& o, const char
 {
   if(o.degree < 2 || o.degree > 4)
     throw Invalid_input(std::string(function) + ": degree must be 2, 3 or 4");
-  if(o.rings < 1) throw Invalid_input(std::string(function) + ": rings must be >= 1");
+  if(!(o.radius_bandwidth_factor >= 0) || !std::isfinite(o.radius_bandwidth_factor))
+    throw Invalid_input(std::string(function) + ": radius_bandwidth_factor must be >= 0");
   if(!(o.bandwidth_factor > 0) || !std::isfinite(o.bandwidth_factor))
     throw Invalid_input(std::string(function) + ": bandwidth_factor must be positive");
   if(!(o.max_condition_number >= 1))
     throw Invalid_input(std::string(function) + ": max_condition_number must be >= 1");
+}
+
+/// the ring count that `rings = 0` chooses: the jet's rule (`automatic_jet_rings`), which is also
+/// the best of the study's sweep for the MLS with its automatic width.
+inline unsigned automatic_mls_rings(double rho, double t) { return automatic_jet_rings(rho, t); }
+
+/// the Gaussian width per neighbourhood radius that `radius_bandwidth_factor = 0` chooses:
+/// `scale_for_noise(rho, 0.3, 0.5, 0.5)`, at most 1: 0.3 clean (a narrow weight keeps the
+/// low-order fit local), 0.8 at rho = 0.1, 1 from 0.2 on (wide weights average the noise).
+inline double automatic_mls_width(double rho) { return std::min(1.0, scale_for_noise(rho, 0.3, 0.5, 0.5)); }
+
+/// `options` with `rings = 0` resolved (see `resolve_jet_scale`).
+template <class TriangleMesh, class NamedParameters>
+Weighted_mls_options resolve_mls_scale(
+  const Weighted_mls_options& options, const TriangleMesh& tm, const NamedParameters& np,
+  const typename boost::graph_traits<TriangleMesh>::vertex_descriptor* near = nullptr)
+{
+  if(options.rings > 0 && (options.radius_bandwidth_factor > 0 || options.edge_bandwidth)) return options;
+  Weighted_mls_options resolved = options;
+  const Noise_and_curvature_scale s = estimate_noise_and_curvature_scale(tm, np, near);
+  if(options.rings == 0) resolved.rings = automatic_mls_rings(s.rho, s.t);
+  if(options.radius_bandwidth_factor == 0) resolved.radius_bandwidth_factor = automatic_mls_width(s.rho);
+  return resolved;
 }
 
 } // namespace internal
@@ -181,7 +225,7 @@ Estimation_report compute_weighted_mls_curvatures(const TriangleMesh& tm, Vertex
     throw Invalid_input("compute_weighted_mls_curvatures: the mesh has non-triangular faces");
   internal::check_weighted_mls_options(options, "compute_weighted_mls_curvatures");
   using Fitter = internal::Weighted_mls_fitter<TriangleMesh, NamedParameters>;
-  const Fitter fitter(tm, options, np);
+  const Fitter fitter(tm, internal::resolve_mls_scale(options, tm, np), np);
   return internal::for_each_vertex_estimate<typename Fitter::GT>(
     tm, curvatures, options.threads, [&] { return fitter.make_state(); },
     [&](typename Fitter::vertex_descriptor v, typename Fitter::State& s) { return fitter(v, s); });
@@ -195,7 +239,7 @@ auto weighted_mls_curvatures_at(typename boost::graph_traits<TriangleMesh>::vert
                                 const NamedParameters& np = CGAL::parameters::default_values())
 {
   internal::check_weighted_mls_options(options, "weighted_mls_curvatures_at");
-  const internal::Weighted_mls_fitter<TriangleMesh, NamedParameters> fitter(tm, options, np);
+  const internal::Weighted_mls_fitter<TriangleMesh, NamedParameters> fitter(tm, internal::resolve_mls_scale(options, tm, np, &v), np);
   auto state = fitter.make_state(false);
   return fitter(v, state);
 }
