@@ -768,14 +768,19 @@ TEST(ScaleSelection, AutomaticScaleConvergesAtSecondOrderOnCleanSurfaces)
 {
   // clean input: the automatic scale is the 2-ring (and icc's ball of one edge), so the cubic
   // fits keep their O(h^(d-1)) = O(h^2) bias; asserted as an observed order above 1.6 on the
-  // regular torus and on a paraboloid height field (regular grids: no sampling jitter)
-  std::array<L1_errors, 2> jet_torus, mls_torus, jet_field, mls_field;
+  // regular torus, the jittered icosphere (jet, mls) and on a paraboloid height field
+  std::array<L1_errors, 2> jet_torus, mls_torus, icc_torus, jet_sphere, mls_sphere, jet_field, mls_field;
   for(int i = 0; i < 2; ++i) {
+    Mesh sphere;  // the study's jittered icosphere, Loop levels 3 and 4
+    const Exact exact_sphere = study::make_jittered_icosphere(1.0, 3 + i, 0.5, 7, sphere);
+    jet_sphere[i] = normalised_l1(estimate(sphere, jet_defaults()), exact_sphere, all_vertices(sphere));
+    mls_sphere[i] = normalised_l1(estimate(sphere, mls_defaults()), exact_sphere, all_vertices(sphere));
     const std::size_t n = 24u << i;
     Mesh torus;
     const Exact exact = study::make_torus(2.0, 0.5, 4 * n, n, 0.0, 1, torus);
     jet_torus[i] = normalised_l1(estimate(torus, jet_defaults()), exact, all_vertices(torus));
     mls_torus[i] = normalised_l1(estimate(torus, mls_defaults()), exact, all_vertices(torus));
+    icc_torus[i] = normalised_l1(estimate(torus, icc(0.0)), exact, all_vertices(torus));
     Mesh field;
     const Exact exact_field = study::make_height_field_mesh(study::paraboloid_height_field(0.8, -0.3), 12u << i, 0.0, 1, field);
     const auto mask = interior_mask(field);
@@ -788,7 +793,8 @@ TEST(ScaleSelection, AutomaticScaleConvergesAtSecondOrderOnCleanSurfaces)
               order(jet_torus[0].gauss, jet_torus[1].gauss), order(jet_torus[0].mean, jet_torus[1].mean),
               order(mls_torus[0].gauss, mls_torus[1].gauss), order(mls_torus[0].mean, mls_torus[1].mean),
               jet_torus[1].gauss, jet_torus[1].mean, mls_torus[1].gauss, mls_torus[1].mean);
-  for(const auto* e : {&jet_torus, &mls_torus}) {
+  // (measured in the study: 1.9-2.9 for the three on the torus and the jittered sphere)
+  for(const auto* e : {&jet_torus, &mls_torus, &icc_torus, &jet_sphere, &mls_sphere}) {
     EXPECT_GT(order((*e)[0].gauss, (*e)[1].gauss), 1.6);
     EXPECT_GT(order((*e)[0].mean, (*e)[1].mean), 1.6);
   }
