@@ -43,7 +43,7 @@ namespace internal {
 /// the ball radius factor that `ball_radius_factor = 0` chooses for noise rho (sigma / mean edge)
 /// and curvature scale t (`estimate_noise_and_curvature_scale`):
 /// `scale_for_noise_and_curvature(rho, t, 1, 3.3)`, at most 10: one mean edge on clean meshes, and
-/// e.g. 4.5 / 5.5 / 6.2 / 7.1 at rho = 0.02 / 0.05 / 0.1 / 0.2 on the study's finest torus (t = 0.15).
+/// e.g. 3.9 / 4.8 / 5.6 / 6.4 at rho = 0.02 / 0.05 / 0.1 / 0.2 on the study's finest torus (t ~ 0.2).
 inline double automatic_ball_radius_factor(double rho, double t)
 {
   return std::min(10.0, scale_for_noise_and_curvature(rho, t, 1, 3.3));

@@ -274,8 +274,8 @@ Noise_and_curvature_scale estimate_noise_and_curvature_scale(
 
 /// the ring count that `rings = 0` chooses: `scale_for_noise_and_curvature(rho, t, 2, 3.3)`
 /// rounded, at most 12: 2 rings on clean meshes (the best of the sweep on every clean mesh), and
-/// under noise the bias-variance optimum, e.g. 4 / 6 / 6 / 7 rings at rho = 0.02 / 0.05 / 0.1 / 0.2 on
-/// the study's finest torus (t = 0.15), 6 / 7 / 8 / 9 on its finest Franke TIN (t ~ 0.08).
+/// under noise the bias-variance optimum, e.g. 4 / 5 / 6 / 6 rings at rho = 0.02 / 0.05 / 0.1 / 0.2 on
+/// the study's finest torus (t ~ 0.2), 7 / 9 / 10 / 12 on its finest Franke TIN (t ~ 0.07).
 inline unsigned automatic_jet_rings(double rho, double t)
 {
   return static_cast<unsigned>(std::clamp(std::round(scale_for_noise_and_curvature(rho, t, 2, 3.3)), 2.0, 12.0));
