@@ -10,7 +10,7 @@
 #include <CGAL_Head_features/curvature/meyer_curvatures.h>
 #include <CGAL_Head_features/curvature/weighted_mls_curvatures.h>
 #include <CGAL_Head_features/head/area_features.h>
-#include <CGAL_Head_features/head/head.h>
+#include <CGAL_Head_features/head.h>
 #include <CGAL_Head_features/io/mesh_io.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

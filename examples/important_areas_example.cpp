@@ -7,7 +7,7 @@
 // Without arguments it uses the CGAL sample mannequin-devil.off (./setup.sh samples) and, when
 // that is missing, says so and exits 0 (there is no analytic head to fall back on).
 #include <CGAL_Head_features/curvature/meyer_curvatures.h>
-#include <CGAL_Head_features/head/head.h>
+#include <CGAL_Head_features/head.h>
 #include <CGAL_Head_features/io/mesh_io.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

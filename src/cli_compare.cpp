@@ -6,7 +6,7 @@
 #include "estimator_study.h"
 #include "terrain_study.h"
 
-#include <CGAL_Head_features/Estimator_registry.h>
+#include "estimator_registry.h"
 #include <CGAL_Head_features/terrain/point_cloud_io.h>
 
 #include <algorithm>

@@ -8,7 +8,7 @@
 #include "mesh_template_instances.h"
 #include "parameter_parsing.h"
 
-#include <CGAL_Head_features/Estimator_registry.h>
+#include "estimator_registry.h"
 #include <CGAL_Head_features/internal/number_parsing.h>
 #include <CGAL_Head_features/io/mesh_io.h>
 #include <CGAL_Head_features/io/scalar_export.h>

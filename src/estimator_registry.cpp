@@ -1,5 +1,5 @@
 // Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
-#include <CGAL_Head_features/Estimator_registry.h>
+#include "estimator_registry.h"
 
 #include <CGAL_Head_features/curvature/cotangent_laplacian_curvatures.h>
 #include <CGAL_Head_features/curvature/gauss_bonnet_curvatures.h>

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
 #include "head_config.h"
 
-#include <CGAL_Head_features/Estimator_registry.h>
+#include "estimator_registry.h"
 #include <CGAL_Head_features/head/landmarks.h>
 #include <CGAL_Head_features/internal/number_parsing.h>
 

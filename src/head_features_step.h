@@ -6,7 +6,7 @@
 // each distinct estimator of the configuration once through the registry, then
 // `detect_area_features()`; and the files of `head_features features`.
 
-#include <CGAL_Head_features/Estimator_registry.h>
+#include "estimator_registry.h"
 #include <CGAL_Head_features/head/area_features.h>
 #include <CGAL_Head_features/head/head_frame.h>
 

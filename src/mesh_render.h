@@ -9,7 +9,7 @@
 #include "colour_maps.h"
 #include "raster_image.h"
 
-#include <CGAL_Head_features/Estimator_registry.h>
+#include "estimator_registry.h"
 
 #include <Eigen/Core>
 

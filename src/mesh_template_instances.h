@@ -7,8 +7,8 @@
 // this header links those instances instead of compiling its own: reading a mesh alone costs a
 // translation unit about 20 s of compile time.
 
-#include <CGAL_Head_features/Estimator_registry.h>
-#include <CGAL_Head_features/head/head.h>
+#include "estimator_registry.h"
+#include <CGAL_Head_features/head.h>
 #include <CGAL_Head_features/io/mesh_io.h>
 
 #define CGAL_HEAD_FEATURES_MESH_TEMPLATE_INSTANCES(PREFIX)                                                            \

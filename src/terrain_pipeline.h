@@ -6,7 +6,7 @@
 // 2.5D Delaunay TIN -> per-vertex slope, aspect, K and H (any registered estimator) -> regular
 // grids -> optionally tree crowns found by a circular Hough transform on the mean-curvature grid.
 
-#include <CGAL_Head_features/Estimator_registry.h>
+#include "estimator_registry.h"
 #include <CGAL_Head_features/terrain/crown_matching.h>
 #include <CGAL_Head_features/terrain/point_cloud_io.h>
 #include <CGAL_Head_features/terrain/rasterize.h>

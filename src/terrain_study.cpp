@@ -1,7 +1,7 @@
 // Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
 #include "terrain_study.h"
 
-#include <CGAL_Head_features/Estimator_registry.h>
+#include "estimator_registry.h"
 #include <CGAL_Head_features/exceptions.h>
 #include <CGAL_Head_features/terrain/rasterize.h>
 #include <CGAL_Head_features/terrain/terrain_tin.h>

@@ -30,6 +30,10 @@ foreach(source ${HF_TEST_SOURCES})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 
+# The package layers of the installed headers (test/layers/check_layers.cmake): no include runs up.
+add_test(NAME IncludeLayers
+  COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
+
 # A downstream project configured against the installed package and built.
 add_test(NAME DownstreamFindPackage
   COMMAND ${CMAKE_COMMAND}

@@ -2,7 +2,7 @@
 // counts; bad input exits 2 with one line on stderr; usage errors exit 1; inputs are never
 // overwritten.
 #include "support/cli_runner.h"
-#include <CGAL_Head_features/Estimator_registry.h>
+#include "estimator_registry.h"
 
 #include <CGAL/Surface_mesh/IO/PLY.h>
 

@@ -1,7 +1,7 @@
 // The contract every registered estimator keeps (GUIDE §9), whatever its method: sign
 // convention, zero on a plane, torus signs, rigid-motion invariance, scaling, NaN only with a
 // non-ok status, consistent reports, documented boundary statuses, rejected unknown parameters.
-#include <CGAL_Head_features/Estimator_registry.h>
+#include "estimator_registry.h"
 #include <CGAL_Head_features/exceptions.h>
 #include <CGAL_Head_features/study/analytic_surfaces.h>
 

@@ -2,7 +2,7 @@
 // quick study must show if the estimators behave as the literature says they do.
 #include "estimator_study.h"
 
-#include <CGAL_Head_features/Estimator_registry.h>
+#include "estimator_registry.h"
 #include <CGAL_Head_features/exceptions.h>
 
 #include <gtest/gtest.h>

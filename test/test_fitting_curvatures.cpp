@@ -6,7 +6,7 @@
 #include <CGAL_Head_features/curvature/corrected_curvatures.h>
 #include <CGAL_Head_features/curvature/jet_fitting_curvatures.h>
 #include <CGAL_Head_features/curvature/weighted_mls_curvatures.h>
-#include <CGAL_Head_features/Estimator_registry.h>
+#include "estimator_registry.h"
 #include <CGAL_Head_features/study/analytic_surfaces.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
 #include <CGAL_Head_features/head/head_frame.h>
 
-#include <CGAL_Head_features/Estimator_registry.h>
+#include "estimator_registry.h"
 #include <CGAL_Head_features/io/mesh_io.h>
 #include <CGAL_Head_features/study/analytic_surfaces.h>
 

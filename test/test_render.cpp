@@ -6,7 +6,7 @@
 #include "plot.h"
 #include "raster_image.h"
 
-#include <CGAL_Head_features/Estimator_registry.h>
+#include "estimator_registry.h"
 #include <CGAL_Head_features/exceptions.h>
 #include <CGAL_Head_features/study/analytic_surfaces.h>
 

@@ -13,7 +13,7 @@
 #include <CGAL_Head_features/curvature/paraboloid_fitting_curvatures.h>
 #include <CGAL_Head_features/curvature/taubin_curvatures.h>
 #include <CGAL_Head_features/curvature/watanabe_belyaev_curvatures.h>
-#include <CGAL_Head_features/Estimator_registry.h>
+#include "estimator_registry.h"
 #include <CGAL_Head_features/exceptions.h>
 #include <CGAL_Head_features/study/analytic_surfaces.h>
 

@@ -3,7 +3,7 @@
 // curvature match the analytic surface), bad input, the smoothing study of seed 001, and the
 // crown detection study (`compare --crowns`), checked against the forestry scorer on real data.
 #include "support/cli_runner.h"
-#include <CGAL_Head_features/Estimator_registry.h>
+#include "estimator_registry.h"
 #include <CGAL_Head_features/head/landmarks.h>
 #include <CGAL_Head_features/study/analytic_surfaces.h>
 #include <CGAL_Head_features/terrain/point_cloud_io.h>

@@ -2,8 +2,8 @@
 #ifndef CGAL_HEAD_FEATURES_SELECTION_H
 #define CGAL_HEAD_FEATURES_SELECTION_H
 
-// The selection layer in one include: vertex evaluation (quantity, percent normalisation,
-// truncation), thresholds, k-ring morphology and connected regions (seed 000 §3.1-3.3).
+// The selection package in one include: every public header of selection/ (vertex evaluation:
+// quantity, percent normalisation, truncation; thresholds; k-ring morphology; connected regions).
 
 #include <CGAL_Head_features/selection/vertex_evaluation.h>
 #include <CGAL_Head_features/selection/vertex_selection.h>

@@ -2,7 +2,7 @@
 // reading, every registered estimator, evaluation + thresholding, and k = 15 morphology.
 // Single-threaded, Release. Reports ns per vertex and the peak resident memory.
 //   benchmark_estimators [--benchmark_filter=...] [--side=N]   (N x N vertices, default 1024)
-#include <CGAL_Head_features/Estimator_registry.h>
+#include "estimator_registry.h"
 #include <CGAL_Head_features/io/mesh_io.h>
 #include <CGAL_Head_features/selection.h>
 #include <CGAL_Head_features/study/analytic_surfaces.h>

@@ -1,6 +1,6 @@
 // A program outside the project that uses the installed headers: the facial landmarks of a head
-// (argv[1], when given) and no head on a sphere.
-#include <CGAL_Head_features/head/facial_landmarks.h>
+// (argv[1], when given) and no head on a sphere, through the head package's convenience header.
+#include <CGAL_Head_features/head.h>
 #include <CGAL_Head_features/study/analytic_surfaces.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -1,5 +1,7 @@
-// A program outside the project that uses the installed headers: Meyer curvature of a sphere.
-#include <CGAL_Head_features/curvature/meyer_curvatures.h>
+// A program outside the project that uses the installed headers: Meyer curvature of a sphere,
+// through the curvature and selection packages' convenience headers.
+#include <CGAL_Head_features/curvature.h>
+#include <CGAL_Head_features/selection.h>
 #include <CGAL_Head_features/study/analytic_surfaces.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

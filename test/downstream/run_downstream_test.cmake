@@ -1,5 +1,6 @@
 # Installs the module into a scratch prefix, then configures and builds a tiny project that
-# uses find_package(CGAL_Head_features) and links CGAL_Head_features::CGAL_Head_features.
+# uses find_package(CGAL_Head_features) and links CGAL_Head_features::CGAL_Head_features: one
+# program per package (curvature.h and selection.h, head.h, terrain.h with io/).
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} --component Unspecified
@@ -29,4 +30,8 @@ else()
 endif()
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the downstream landmark program failed: ${rc}")
+endif()
+execute_process(COMMAND ${WORK_DIR}/build/downstream_terrain ${WORK_DIR} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the downstream terrain program failed: ${rc}")
 endif()

@@ -3,10 +3,10 @@
 #define CGAL_HEAD_FEATURES_CORRECTED_CURVATURES_H
 
 #include <CGAL_Head_features/curvature/Curvature_estimate.h>
+#include <CGAL_Head_features/curvature/internal/fitting.h>
 #include <CGAL_Head_features/curvature/jet_fitting_curvatures.h>
 #include <CGAL_Head_features/exceptions.h>
 #include <CGAL_Head_features/internal/eigen_helpers.h>
-#include <CGAL_Head_features/internal/fitting.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>

@@ -3,7 +3,7 @@
 #define CGAL_HEAD_FEATURES_COTANGENT_LAPLACIAN_CURVATURES_H
 
 #include <CGAL_Head_features/curvature/Curvature_estimate.h>
-#include <CGAL_Head_features/internal/one_ring_measures.h>
+#include <CGAL_Head_features/curvature/internal/one_ring_measures.h>
 
 #include <CGAL/Named_function_parameters.h>
 

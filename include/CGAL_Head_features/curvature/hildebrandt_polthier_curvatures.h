@@ -3,8 +3,8 @@
 #define CGAL_HEAD_FEATURES_HILDEBRANDT_POLTHIER_CURVATURES_H
 
 #include <CGAL_Head_features/curvature/Curvature_estimate.h>
+#include <CGAL_Head_features/curvature/internal/vertex_frame.h>
 #include <CGAL_Head_features/internal/triangle_geometry.h>
-#include <CGAL_Head_features/internal/vertex_frame.h>
 
 #include <CGAL/Named_function_parameters.h>
 

@@ -3,9 +3,9 @@
 #define CGAL_HEAD_FEATURES_JET_FITTING_CURVATURES_H
 
 #include <CGAL_Head_features/curvature/Curvature_estimate.h>
+#include <CGAL_Head_features/curvature/internal/fitting.h>
 #include <CGAL_Head_features/exceptions.h>
 #include <CGAL_Head_features/internal/eigen_helpers.h>
-#include <CGAL_Head_features/internal/fitting.h>
 #include <CGAL_Head_features/neighborhoods.h>
 
 #include <CGAL/boost/graph/helpers.h>

@@ -3,8 +3,8 @@
 #define CGAL_HEAD_FEATURES_PARABOLOID_FITTING_CURVATURES_H
 
 #include <CGAL_Head_features/curvature/Curvature_estimate.h>
+#include <CGAL_Head_features/curvature/internal/vertex_frame.h>
 #include <CGAL_Head_features/exceptions.h>
-#include <CGAL_Head_features/internal/vertex_frame.h>
 
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/Named_function_parameters.h>

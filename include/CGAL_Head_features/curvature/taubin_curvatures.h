@@ -3,7 +3,7 @@
 #define CGAL_HEAD_FEATURES_TAUBIN_CURVATURES_H
 
 #include <CGAL_Head_features/curvature/Curvature_estimate.h>
-#include <CGAL_Head_features/internal/vertex_frame.h>
+#include <CGAL_Head_features/curvature/internal/vertex_frame.h>
 
 #include <CGAL/Named_function_parameters.h>
 

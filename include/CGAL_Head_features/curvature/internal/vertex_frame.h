@@ -1,6 +1,6 @@
 // Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
-#ifndef CGAL_HEAD_FEATURES_INTERNAL_VERTEX_FRAME_H
-#define CGAL_HEAD_FEATURES_INTERNAL_VERTEX_FRAME_H
+#ifndef CGAL_HEAD_FEATURES_CURVATURE_INTERNAL_VERTEX_FRAME_H
+#define CGAL_HEAD_FEATURES_CURVATURE_INTERNAL_VERTEX_FRAME_H
 
 // What the edge-based one-ring estimators (Watanabe-Belyaev, Taubin, paraboloid fitting,
 // Hildebrandt-Polthier) share: the fan of faces and edges around a vertex with the area-weighted
@@ -13,8 +13,8 @@
 // and per-vertex maps of a face pass cost more (fresh pages) than the cross products they save.
 
 #include <CGAL_Head_features/curvature/Curvature_estimate.h>
+#include <CGAL_Head_features/curvature/internal/one_ring_measures.h>
 #include <CGAL_Head_features/internal/eigen_helpers.h>
-#include <CGAL_Head_features/internal/one_ring_measures.h>
 #include <CGAL_Head_features/internal/triangle_geometry.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -239,4 +239,4 @@ vertex_fan_estimate_at(typename boost::graph_traits<TriangleMesh>::vertex_descri
 } // namespace internal
 } // namespace CGAL_Head_features
 
-#endif // CGAL_HEAD_FEATURES_INTERNAL_VERTEX_FRAME_H
+#endif // CGAL_HEAD_FEATURES_CURVATURE_INTERNAL_VERTEX_FRAME_H

@@ -1,10 +1,11 @@
 // Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
-#ifndef CGAL_HEAD_FEATURES_ESTIMATOR_REGISTRY_H
-#define CGAL_HEAD_FEATURES_ESTIMATOR_REGISTRY_H
+#ifndef CGAL_HEAD_FEATURES_SRC_ESTIMATOR_REGISTRY_H
+#define CGAL_HEAD_FEATURES_SRC_ESTIMATOR_REGISTRY_H
 
 // The estimators by name, for the concrete mesh type of the tools: the CLI, the contract tests,
 // the study and the benchmark all iterate over this one table. Definitions in
-// src/estimator_registry.cpp (link CGAL_Head_features_tools).
+// estimator_registry.cpp. A header of the tools library (CGAL_Head_features_tools), not one of the
+// installed headers: its functions are defined only in that library.
 
 #include <CGAL_Head_features/curvature/Curvature_estimate.h>
 
@@ -56,4 +57,4 @@ Estimation_report run_estimator(std::string_view name, const Mesh& mesh, Estimat
 
 } // namespace CGAL_Head_features
 
-#endif // CGAL_HEAD_FEATURES_ESTIMATOR_REGISTRY_H
+#endif // CGAL_HEAD_FEATURES_SRC_ESTIMATOR_REGISTRY_H

@@ -1,6 +1,6 @@
 // Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
-#ifndef CGAL_HEAD_FEATURES_INTERNAL_ONE_RING_MEASURES_H
-#define CGAL_HEAD_FEATURES_INTERNAL_ONE_RING_MEASURES_H
+#ifndef CGAL_HEAD_FEATURES_CURVATURE_INTERNAL_ONE_RING_MEASURES_H
+#define CGAL_HEAD_FEATURES_CURVATURE_INTERNAL_ONE_RING_MEASURES_H
 
 // What the one-ring operators (Meyer, GB1, cotangent Laplace-Beltrami) gather per vertex from
 // its incident faces: angle sum, barycentric and mixed areas, the cotangent Laplacian sum and an
@@ -164,4 +164,4 @@ one_ring_estimate_at(typename boost::graph_traits<TriangleMesh>::vertex_descript
 } // namespace internal
 } // namespace CGAL_Head_features
 
-#endif // CGAL_HEAD_FEATURES_INTERNAL_ONE_RING_MEASURES_H
+#endif // CGAL_HEAD_FEATURES_CURVATURE_INTERNAL_ONE_RING_MEASURES_H

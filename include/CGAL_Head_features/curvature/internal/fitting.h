@@ -1,6 +1,6 @@
 // Copyright (c) 2026 CGAL Head Features contributors. SPDX-License-Identifier: LGPL-3.0-or-later
-#ifndef CGAL_HEAD_FEATURES_INTERNAL_FITTING_H
-#define CGAL_HEAD_FEATURES_INTERNAL_FITTING_H
+#ifndef CGAL_HEAD_FEATURES_CURVATURE_INTERNAL_FITTING_H
+#define CGAL_HEAD_FEATURES_CURVATURE_INTERNAL_FITTING_H
 
 // The pieces shared by the fitting estimators (jet fitting, weighted MLS, corrected curvature
 // measures): the orientation reference normal, a tangent frame, a weighted least-squares
@@ -8,8 +8,8 @@
 // its derivatives, and the per-vertex loop (optionally on several threads).
 
 #include <CGAL_Head_features/curvature/Curvature_estimate.h>
+#include <CGAL_Head_features/curvature/internal/vertex_frame.h>
 #include <CGAL_Head_features/internal/eigen_helpers.h>
-#include <CGAL_Head_features/internal/vertex_frame.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -282,4 +282,4 @@ Estimation_report for_each_vertex_estimate(const TriangleMesh& tm, VertexCurvatu
 } // namespace internal
 } // namespace CGAL_Head_features
 
-#endif // CGAL_HEAD_FEATURES_INTERNAL_FITTING_H
+#endif // CGAL_HEAD_FEATURES_CURVATURE_INTERNAL_FITTING_H
