@@ -22,6 +22,34 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 include(CGAL_Eigen3_support)
 find_package(Boost 1.74 REQUIRED)
 
+# ---- terrain tools: GeoTIFF/GeoJSON through GDAL, tree crowns with OpenCV's HoughCircles ----
+# The terrain headers need CGAL, Eigen and Boost only; the part of the tools library that writes
+# GIS files and detects crowns needs GDAL and OpenCV imgproc. It is built, with the `terrain`
+# command and the terrain tests, when both are found; -DHF_WITH_TERRAIN=OFF leaves it out, and the
+# head and curvature tools build and test without either library.
+set(HF_TERRAIN_DEPENDENCIES_FOUND OFF)
+if(NOT DEFINED HF_WITH_TERRAIN OR HF_WITH_TERRAIN)
+  find_package(GDAL QUIET)
+  # Debian packages OpenCV's imgproc without a CMake config (that comes with the much larger libopencv-dev).
+  find_path(HF_OPENCV_INCLUDE_DIR opencv2/imgproc.hpp PATH_SUFFIXES opencv4)
+  find_library(HF_OPENCV_CORE_LIBRARY opencv_core)
+  find_library(HF_OPENCV_IMGPROC_LIBRARY opencv_imgproc)
+  if(GDAL_FOUND AND HF_OPENCV_INCLUDE_DIR AND HF_OPENCV_CORE_LIBRARY AND HF_OPENCV_IMGPROC_LIBRARY)
+    set(HF_TERRAIN_DEPENDENCIES_FOUND ON)
+  endif()
+endif()
+option(HF_WITH_TERRAIN "Build the terrain tools (needs GDAL and OpenCV imgproc)" ${HF_TERRAIN_DEPENDENCIES_FOUND})
+if(HF_WITH_TERRAIN AND NOT HF_TERRAIN_DEPENDENCIES_FOUND)
+  message(FATAL_ERROR "HF_WITH_TERRAIN is ON but GDAL or OpenCV imgproc was not found "
+                      "(install libgdal-dev and libopencv-imgproc-dev, or configure with -DHF_WITH_TERRAIN=OFF)")
+endif()
+if(HF_WITH_TERRAIN)
+  message(STATUS "Terrain tools: on (GDAL ${GDAL_VERSION}, OpenCV imgproc)")
+else()
+  message(STATUS "Terrain tools: off (HF_WITH_TERRAIN=OFF: switched off, or GDAL or OpenCV imgproc not found); "
+                 "head_features is built without terrain support")
+endif()
+
 # ---- the module: header-only, an INTERFACE target ----
 add_library(CGAL_Head_features INTERFACE)
 add_library(CGAL_Head_features::CGAL_Head_features ALIAS CGAL_Head_features)

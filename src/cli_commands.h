@@ -20,6 +20,9 @@ struct Command {
 /// every subcommand, in the order `head_features --help` lists them.
 const std::vector<Command>& commands();
 
+/// what a command that needs the terrain tools says in a build without them (HF_WITH_TERRAIN).
+extern const char* const without_terrain_support;
+
 
 int run_compare(const std::vector<std::string>& args);  // cli_compare.cpp
 int run_render(const std::vector<std::string>& args);  // cli_render.cpp
@@ -30,7 +33,7 @@ int run_areas_command(const std::vector<std::string>& args);  // cli_head.cpp
 int run_face_model_command(const std::vector<std::string>& args);  // cli_head.cpp
 int run_features_command(const std::vector<std::string>& args);   // cli_head_steps.cpp
 int run_landmarks_command(const std::vector<std::string>& args);  // cli_head_steps.cpp
-int run_terrain_command(const std::vector<std::string>& args);  // cli_terrain.cpp
+int run_terrain_command(const std::vector<std::string>& args);  // cli_terrain.cpp, or cli_commands.cpp without terrain
 // subcommand entry points: add one declaration per subcommand here
 
 } // namespace cli

@@ -2,9 +2,11 @@
 // `head_features compare`: the estimator comparison study (doc/estimator_comparison.md).
 #include "cli_commands.h"
 #include "cli_common.h"
-#include "crown_study.h"
 #include "estimator_study.h"
 #include "terrain_study.h"
+#if CGAL_HEAD_FEATURES_WITH_TERRAIN
+#include "crown_study.h"
+#endif
 
 #include "estimator_registry.h"
 #include <CGAL_Head_features/terrain/point_cloud_io.h>
@@ -82,6 +84,7 @@ int run_terrain_comparison(const std::string& input, const std::string& output, 
   return exit_ok;
 }
 
+#if CGAL_HEAD_FEATURES_WITH_TERRAIN
 std::vector<double> number_list(const std::string& text, const char* option)
 {
   std::vector<double> values;
@@ -153,6 +156,7 @@ int run_crown_comparison(const Arguments& arguments, const std::string& input, c
   if(!result.failures.empty()) throw std::runtime_error(std::to_string(result.failures.size()) + " detector runs failed");
   return exit_ok;
 }
+#endif // CGAL_HEAD_FEATURES_WITH_TERRAIN
 
 } // namespace
 
@@ -178,8 +182,12 @@ int run_compare(const std::vector<std::string>& args)
 
   if(const auto crowns = arguments.get("crowns")) {
     if(arguments.has("terrain")) throw Usage_error("--crowns and --terrain are two studies: choose one");
+#if CGAL_HEAD_FEATURES_WITH_TERRAIN
     Progress progress(arguments.has("quiet"));
     return run_crown_comparison(arguments, *crowns, *output, progress);
+#else
+    throw Usage_error(std::string("--crowns: ") + without_terrain_support);
+#endif
   }
   for(const char* flag : {"reference", "hull", "cells", "crown-methods", "densities"})
     if(arguments.has(flag)) throw Usage_error(std::string("--") + flag + " belongs to compare --crowns");

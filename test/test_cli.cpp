@@ -26,6 +26,15 @@ namespace {
 using hf_test::Cli_run;
 using hf_test::read_text;
 
+/// whether the tool under test has the `terrain` command (HF_WITH_TERRAIN).
+constexpr bool with_terrain = HF_WITH_TERRAIN != 0;
+
+/// a `terrain ...` command line, in a build of the tool without terrain support.
+bool needs_missing_terrain(const std::string& args)
+{
+  return !with_terrain && args.rfind("terrain ", 0) == 0;
+}
+
 fs::path scratch()
 {
   static const fs::path dir = hf_test::fresh_scratch_directory("hf_cli_test");
@@ -250,6 +259,7 @@ TEST(Cli, HugeDeclaredCountsExitTwoQuicklyInBoundedMemory)
   const std::string never = " -o " + (scratch() / "never_huge").string();
   for(const std::string& args : {"curvature " + off.string() + never + ".ply", "curvature " + max_off.string() + never + ".ply",
                                  "curvature " + ply.string() + never + ".ply", "terrain " + cloud.string() + never}) {
+    if(needs_missing_terrain(args)) continue;
     const Timed_run r = run_bounded(args);
     EXPECT_EQ(r.run.exit_code, 2) << args << ": " << r.run.err;
     EXPECT_NE(r.run.err.find(" vertices"), std::string::npos) << r.run.err;
@@ -324,6 +334,7 @@ TEST(Cli, NumbersOutOfRangeAreUsageErrorsOnTheCommandLineAndBadInputInFiles)
                                  "terrain " + points.string() + out + " --classes 99999999999999999999",
                                  "select " + tetra.string() + out + ".ply --threshold 1e400:",
                                  "render " + tetra.string() + out + ".png --range 0:1e999"}) {
+    if(needs_missing_terrain(args)) continue;
     const Cli_run r = run(args);
     EXPECT_EQ(r.exit_code, 1) << args << ": " << r.err;
     EXPECT_NE(r.err.find("out of range"), std::string::npos) << args << ": " << r.err;
@@ -338,6 +349,7 @@ TEST(Cli, NumbersOutOfRangeAreUsageErrorsOnTheCommandLineAndBadInputInFiles)
 
 TEST(Cli, CoordinatesTooLargeForTheTerrainAreBadInput)
 {
+  if(!with_terrain) GTEST_SKIP() << "head_features was built without terrain support";
   // what a LAS scale of 1e300 makes of ordinary integer coordinates
   const fs::path points = scratch() / "huge_coordinates.xyz";
   write_text(points, "0 0 0\n1e303 0 0\n0 1e303 0\n1e303 1e303 1e303\n");
@@ -347,9 +359,22 @@ TEST(Cli, CoordinatesTooLargeForTheTerrainAreBadInput)
   EXPECT_EQ(r.err.find("round_up_to_1_2_5"), std::string::npos) << r.err;
 }
 
+TEST(Cli, TerrainCommandsOfABuildWithoutTerrainSaySo)
+{
+  if(with_terrain) GTEST_SKIP() << "head_features was built with terrain support";
+  const std::string out = " -o " + (scratch() / "without_terrain").string();
+  for(const std::string& args : {"terrain points.xyz" + out, std::string("terrain --help"), "compare --crowns points.xyz" + out}) {
+    const Cli_run r = run(args);
+    EXPECT_EQ(r.exit_code, 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find("built without terrain support"), std::string::npos) << args << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(scratch() / "without_terrain"));
+}
+
 TEST(Cli, HelpListsTheExitCodes)
 {
   for(const std::string& args : {"--help", "curvature --help", "terrain --help"}) {
+    if(needs_missing_terrain(args)) continue;
     const Cli_run r = run(args);
     EXPECT_EQ(r.exit_code, 0) << args;
     EXPECT_NE(r.out.find("3 no head found"), std::string::npos) << args << ": " << r.out;
