@@ -79,7 +79,9 @@ inline std::string path_label(const std::filesystem::path& path) { return path.s
   throw Io_error(path_label(path) + ": " + what);
 }
 
-inline std::string lower_case(std::string text)
+// not `lower_case`: io/mesh_io.h defines internal::lower_case, and the two readers must be
+// includable in one translation unit
+inline std::string ascii_lower_case(std::string text)
 {
   std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   return text;
@@ -250,7 +252,7 @@ inline std::string column_name(std::string_view field)
     field = field.substr(1, field.size() - 2);
   // CloudCompare writes its header as "//X,Y,Z,..."
   while(!field.empty() && field.front() == '/') field.remove_prefix(1);
-  return lower_case(std::string(trim(field)));
+  return ascii_lower_case(std::string(trim(field)));
 }
 
 } // namespace internal
@@ -620,7 +622,7 @@ inline Terrain_point_cloud read_xyz_point_cloud(const std::filesystem::path& pat
 {
   std::ifstream in(path);
   if(!in) internal::throw_point_cloud_error(path, "cannot open");
-  return read_xyz_point_cloud(in, internal::path_label(path), internal::lower_case(path.extension().string()) == ".pts");
+  return read_xyz_point_cloud(in, internal::path_label(path), internal::ascii_lower_case(path.extension().string()) == ".pts");
 }
 
 namespace internal {
@@ -897,13 +899,13 @@ inline Terrain_point_cloud read_ply_point_cloud(const std::filesystem::path& pat
 inline Terrain_point_cloud read_point_cloud(const std::filesystem::path& path, const Point_cloud_read_options& options = {})
 {
   using internal::throw_point_cloud_error;
-  const std::string extension = internal::lower_case(path.extension().string());
+  const std::string extension = internal::ascii_lower_case(path.extension().string());
   if(extension == ".laz")
     throw_point_cloud_error(path, "LAZ (compressed LAS) is not supported; decompress with laszip/pdal first");
   std::error_code ec;
   if(!std::filesystem::is_regular_file(path, ec)) throw_point_cloud_error(path, "no such file");
 
-  std::string format = internal::lower_case(options.format);
+  std::string format = internal::ascii_lower_case(options.format);
   if(format.empty()) {
     if(extension == ".las") format = "las";
     else if(extension == ".xyz" || extension == ".txt" || extension == ".csv" || extension == ".pts") format = "xyz";
