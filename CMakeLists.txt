@@ -86,6 +86,9 @@ install(DIRECTORY include/CGAL_Head_features DESTINATION ${CMAKE_INSTALL_INCLUDE
 install(TARGETS CGAL_Head_features EXPORT CGAL_Head_featuresTargets)
 install(EXPORT CGAL_Head_featuresTargets NAMESPACE CGAL_Head_features::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_Head_features)
+# the build tree is a package too: -DCGAL_Head_features_DIR=<build> uses the headers in place
+export(EXPORT CGAL_Head_featuresTargets NAMESPACE CGAL_Head_features::
+       FILE ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Head_featuresTargets.cmake)
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Head_featuresConfig.cmake CONTENT [[
 include(CMakeFindDependencyMacro)
 find_dependency(CGAL 5.5)

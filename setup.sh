@@ -4,7 +4,7 @@
 #   ./setup.sh samples  extract the sample heads and LiDAR sample into .samples/
 #   ./setup.sh build    configure and build (Release) into build/
 #   ./setup.sh test     deps + samples + build + ctest
-#   ./setup.sh demo     deps + samples + build + the head pipeline on mannequin-devil.off
+#   ./setup.sh demo     deps + samples + build head_features only + the head pipeline on mannequin-devil.off
 #   ./setup.sh sanitize deps + samples + the readers' tests under ASan + UBSan, in build-sanitize/
 #   ./setup.sh fuzz     clang-14 + libFuzzer, then tools/fuzz/run.sh (each harness 60 s)
 set -euo pipefail
@@ -61,12 +61,15 @@ samples() {
   echo "setup: samples in $samples_dir"
 }
 
+# build [TARGET...]: configure, then build the given targets (default: everything)
 build() {
   local launcher=()
   command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="${HF_BUILD_TYPE:-Release}" \
         "${launcher[@]}" >/dev/null
-  cmake --build "$build_dir" -j "$jobs"
+  local targets=()
+  [ "$#" -gt 0 ] && targets=(--target "$@")
+  cmake --build "$build_dir" -j "$jobs" "${targets[@]}"
 }
 
 run_tests() {
@@ -95,7 +98,7 @@ case "${1:-test}" in
   samples) deps; samples ;;
   build) deps; build ;;
   test) deps; samples; build; run_tests ;;
-  demo) deps; samples; build; demo ;;
+  demo) deps; samples; build head_features; demo ;;
   sanitize) deps; samples; sanitize ;;
   fuzz) deps; packages=(clang-14 libfuzzer-14-dev); deps; "$here/tools/fuzz/run.sh" ;;
   *) echo "usage: $0 deps|samples|build|test|demo|sanitize|fuzz" >&2; exit 1 ;;

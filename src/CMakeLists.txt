@@ -37,8 +37,10 @@ if(HF_WITH_TERRAIN)
 else()
   set(HF_WITH_TERRAIN_VALUE 0)
 endif()
-# only the two units that differ with and without terrain see the switch
+# only the two units that differ with and without terrain see the switch, only main the version
 set_source_files_properties(cli_commands.cpp cli_compare.cpp PROPERTIES
   COMPILE_DEFINITIONS CGAL_HEAD_FEATURES_WITH_TERRAIN=${HF_WITH_TERRAIN_VALUE})
+set_source_files_properties(head_features_main.cpp PROPERTIES
+  COMPILE_DEFINITIONS CGAL_HEAD_FEATURES_VERSION="${PROJECT_VERSION}")
 target_compile_options(head_features PRIVATE ${HF_WARNINGS})
 install(TARGETS head_features)

@@ -9,7 +9,8 @@
 namespace {
 void print_overview(std::ostream& out)
 {
-  out << "usage: head_features COMMAND [ARGS] (head_features COMMAND --help for details)\n\ncommands:\n";
+  out << "usage: head_features COMMAND [ARGS] (head_features COMMAND --help for details)\n"
+         "       head_features --version\n\ncommands:\n";
   for(const auto& c : CGAL_Head_features::cli::commands()) {
     out << "  " << c.name;
     for(std::size_t i = std::strlen(c.name); i < 12; ++i) out << ' ';
@@ -29,6 +30,10 @@ int main(int argc, char** argv)
   const std::string name = argv[1];
   if(name == "--help" || name == "-h" || name == "help") {
     print_overview(std::cout);
+    return cli::exit_ok;
+  }
+  if(name == "--version") {
+    std::cout << "head_features " << CGAL_HEAD_FEATURES_VERSION << "\n";
     return cli::exit_ok;
   }
   const std::vector<std::string> args(argv + 2, argv + argc);

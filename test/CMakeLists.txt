@@ -34,7 +34,8 @@ foreach(source ${HF_TEST_SOURCES})
   target_link_libraries(${name} PRIVATE ${tools} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE ${HF_COMMON_DEFINITIONS})
   if(name STREQUAL "test_cli")  # what the tool was built with
-    target_compile_definitions(${name} PRIVATE HF_WITH_TERRAIN=$<BOOL:${HF_WITH_TERRAIN}>)
+    target_compile_definitions(${name} PRIVATE HF_PROJECT_VERSION="${PROJECT_VERSION}"
+                               HF_WITH_TERRAIN=$<BOOL:${HF_WITH_TERRAIN}>)
   endif()
   target_compile_options(${name} PRIVATE ${HF_WARNINGS} ${HF_TEST_OPTIMIZATION})
   add_dependencies(${name} head_features)

@@ -359,6 +359,13 @@ TEST(Cli, CoordinatesTooLargeForTheTerrainAreBadInput)
   EXPECT_EQ(r.err.find("round_up_to_1_2_5"), std::string::npos) << r.err;
 }
 
+TEST(Cli, VersionIsTheProjectVersion)
+{
+  const Cli_run r = run("--version");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, std::string("head_features ") + HF_PROJECT_VERSION + "\n");
+}
+
 TEST(Cli, TerrainCommandsOfABuildWithoutTerrainSaySo)
 {
   if(with_terrain) GTEST_SKIP() << "head_features was built with terrain support";

@@ -1,6 +1,7 @@
 # Installs the module into a scratch prefix, then configures and builds a tiny project that
 # uses find_package(CGAL_Head_features) and links CGAL_Head_features::CGAL_Head_features: one
-# program per package (curvature.h and selection.h, head.h, terrain.h with io/).
+# program per package (curvature.h and selection.h, head.h, terrain.h with io/); then configures
+# the same project against the build tree.
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} --component Unspecified
@@ -34,4 +35,11 @@ endif()
 execute_process(COMMAND ${WORK_DIR}/build/downstream_terrain ${WORK_DIR} RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the downstream terrain program failed: ${rc}")
+endif()
+# the build tree exports the same targets: the project configures against it without installing
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/test/downstream -B ${WORK_DIR}/build_tree -G ${GENERATOR}
+                        -DCGAL_Head_features_DIR=${BUILD_DIR} -DCMAKE_BUILD_TYPE=Release
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "configuring the downstream project against the build tree failed: ${rc}")
 endif()
