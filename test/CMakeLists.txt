@@ -46,6 +46,28 @@ endforeach()
 add_test(NAME IncludeLayers
   COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
 
+# Each installed header compiled on its own (-fsyntax-only, one generated unit per header). CGAL's
+# headers make that 20-30 s per header on 2 cores, so the test is opt-in: configure with
+# -DHF_TEST_HEADERS=ON, or build the target alone (cmake --build build --target hf_header_check).
+option(HF_TEST_HEADERS "Add the test that compiles every public header on its own (slow)" OFF)
+file(GLOB_RECURSE HF_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/include/CGAL_Head_features/*.h)
+set(HF_HEADER_UNITS)
+foreach(header ${HF_PUBLIC_HEADERS})
+  string(MAKE_C_IDENTIFIER "${header}" unit)
+  set(unit ${CMAKE_CURRENT_BINARY_DIR}/header_check/${unit}.cpp)
+  file(CONFIGURE OUTPUT ${unit} CONTENT "#include <${header}>\n")
+  list(APPEND HF_HEADER_UNITS ${unit})
+endforeach()
+add_library(hf_header_check OBJECT EXCLUDE_FROM_ALL ${HF_HEADER_UNITS})
+target_link_libraries(hf_header_check PRIVATE CGAL_Head_features)
+target_compile_options(hf_header_check PRIVATE -fsyntax-only ${HF_WARNINGS})
+if(HF_TEST_HEADERS)
+  add_test(NAME HeadersCompileAlone
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target hf_header_check)
+  set_tests_properties(HeadersCompileAlone PROPERTIES TIMEOUT 3600 RUN_SERIAL TRUE)
+endif()
+
 # A downstream project configured against the installed package and built.
 add_test(NAME DownstreamFindPackage
   COMMAND ${CMAKE_COMMAND}
