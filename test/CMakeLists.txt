@@ -47,8 +47,8 @@ add_test(NAME IncludeLayers
   COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
 
 # Each installed header compiled on its own (-fsyntax-only, one generated unit per header). CGAL's
-# headers make that 20-30 s per header on 2 cores, so the test is opt-in: configure with
-# -DHF_TEST_HEADERS=ON, or build the target alone (cmake --build build --target hf_header_check).
+# headers make that about 8 min for all of them at -j1 on 2 cores, so the test is opt-in: configure
+# with -DHF_TEST_HEADERS=ON, or build the target alone (cmake --build build --target hf_header_check).
 option(HF_TEST_HEADERS "Add the test that compiles every public header on its own (slow)" OFF)
 file(GLOB_RECURSE HF_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/include/CGAL_Head_features/*.h)
