@@ -6,8 +6,8 @@
 #include <CGAL_Head_features/curvature/corrected_curvatures.h>
 #include <CGAL_Head_features/curvature/jet_fitting_curvatures.h>
 #include <CGAL_Head_features/curvature/weighted_mls_curvatures.h>
-#include <CGAL_Head_features/Estimator_registry.h>
-#include <CGAL_Head_features/internal/scale_selection.h>
+#include "estimator_registry.h"
+#include <CGAL_Head_features/curvature/internal/scale_selection.h>
 #include <CGAL_Head_features/study/analytic_surfaces.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

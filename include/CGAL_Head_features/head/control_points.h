@@ -13,7 +13,7 @@
 #include <CGAL_Head_features/head/area_separation.h>
 #include <CGAL_Head_features/head/eye_fissure.h>
 #include <CGAL_Head_features/head/ear_points.h>
-#include <CGAL_Head_features/head/landmarks.h>
+#include <CGAL_Head_features/landmarks.h>
 
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>

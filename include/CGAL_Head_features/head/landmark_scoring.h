@@ -8,7 +8,7 @@
 // as a failure.
 
 #include <CGAL_Head_features/exceptions.h>
-#include <CGAL_Head_features/head/landmarks.h>
+#include <CGAL_Head_features/landmarks.h>
 
 #include <algorithm>
 #include <cctype>

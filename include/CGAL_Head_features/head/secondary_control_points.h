@@ -17,7 +17,7 @@
 #include <CGAL_Head_features/head/internal/lip_points.h>
 #include <CGAL_Head_features/head/internal/nose_points.h>
 #include <CGAL_Head_features/head/internal/secondary_context.h>
-#include <CGAL_Head_features/head/landmarks.h>
+#include <CGAL_Head_features/landmarks.h>
 #include <CGAL_Head_features/head/secondary_control_point_options.h>
 #include <CGAL_Head_features/internal/eigen_helpers.h>
 

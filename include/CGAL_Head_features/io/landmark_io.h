@@ -6,7 +6,7 @@
 // MeshLab picked points (.pp) and CSV.
 
 #include <CGAL_Head_features/exceptions.h>
-#include <CGAL_Head_features/head/landmarks.h>
+#include <CGAL_Head_features/landmarks.h>
 #include <CGAL_Head_features/io/json.h>
 
 #include <cmath>

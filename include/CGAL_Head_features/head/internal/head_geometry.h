@@ -5,6 +5,7 @@
 // The head mesh as index arrays in the head frame's canonical coordinates (adjacency, border
 // loops, triangles), built once per call, and the surface probes the landmark detectors share.
 
+#include <CGAL_Head_features/head/area_separation.h>
 #include <CGAL_Head_features/head/head_frame.h>
 #include <CGAL_Head_features/internal/eigen_helpers.h>
 #include <CGAL_Head_features/internal/triangle_geometry.h>

@@ -5,6 +5,7 @@
 // The nose points of the secondary control points.
 
 #include <CGAL_Head_features/head/area_separation.h>
+#include <CGAL_Head_features/head/control_points.h>
 #include <CGAL_Head_features/head/internal/head_geometry.h>
 #include <CGAL_Head_features/head/internal/secondary_context.h>
 

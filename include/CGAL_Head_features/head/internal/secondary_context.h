@@ -6,8 +6,8 @@
 
 #include <CGAL_Head_features/head/area_separation.h>
 #include <CGAL_Head_features/head/internal/head_geometry.h>
-#include <CGAL_Head_features/head/landmarks.h>
 #include <CGAL_Head_features/head/secondary_control_point_options.h>
+#include <CGAL_Head_features/landmarks.h>
 
 #include <Eigen/Core>
 

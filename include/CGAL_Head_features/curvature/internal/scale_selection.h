@@ -8,7 +8,7 @@
 // and scale").
 
 #include <CGAL_Head_features/internal/eigen_helpers.h>
-#include <CGAL_Head_features/internal/fitting.h>
+#include <CGAL_Head_features/curvature/internal/fitting.h>
 #include <CGAL_Head_features/neighborhoods.h>
 
 #include <boost/graph/graph_traits.hpp>
