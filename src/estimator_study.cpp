@@ -3,7 +3,7 @@
 
 #include "estimator_registry.h"
 #include <CGAL_Head_features/exceptions.h>
-#include <CGAL_Head_features/internal/fitting.h>
+#include <CGAL_Head_features/curvature/internal/fitting.h>
 #include <CGAL_Head_features/curvature/jet_fitting_curvatures.h>
 #include <CGAL_Head_features/study/analytic_surfaces.h>
 
