@@ -232,7 +232,7 @@ using hf_test::nme_of;
 // the annotators' own uncertainty is ~2 % IOD), tighter where the measurement leaves room. The right
 // bottom was 25.7 % while the nose root sat a bin too high: the ear band, placed by the profile,
 // then let the standing-out part run into the jaw below the lobe.
-TEST(EarPoints, WaltHeadBothEarsFromTheirShape)
+TEST(EarPoints, TheShapeRuleFindsEarsThatHairMergedWithTheHead)
 {
   const Real_head head = run_real_head(fs::path(HF_SHARED_DATA_DIR) / "WaltHead.obj", "WaltHead");
   if(!head.available) GTEST_SKIP() << "WaltHead and its ground truth in " << HF_SHARED_DATA_DIR << " are missing";
@@ -252,7 +252,7 @@ TEST(EarPoints, WaltHeadBothEarsFromTheirShape)
 // 3.49 / 8.21 % IOD (left); the tops were 8.42 and 4.20 as the highest feature vertex, before the
 // apex of the helix's arc. It must not get worse: bounds are those values rounded up. With the top
 // on the rim's crest through the apex (`ear_top_crest_reach`) the tops are 2.83 / 1.99 %.
-TEST(EarPoints, MannequinEarsNoWorse)
+TEST(EarPoints, EarsThatStandOutLittleKeepTheirAreaPoints)
 {
   const Real_head head = run_real_head(fs::path(HF_SAMPLES_DIR) / "mannequin-devil.off", "mannequin-devil");
   if(!head.available) GTEST_SKIP() << "mannequin-devil or its ground truth is missing";

@@ -255,7 +255,7 @@ const char* const lid_names[] = {"right_eye_upper_lid_outer", "right_eye_upper_l
 
 using hf_test::ground_truth_present;
 
-TEST(EyeFissureHeads, MannequinDevilCorners)
+TEST(EyeFissureHeads, NearlyShutSculptedEyesGiveTheirCorners)
 {
   const fs::path path = fs::path(HF_SAMPLES_DIR) / "mannequin-devil.off";
   if(!fs::exists(path)) GTEST_SKIP() << path << " is missing (run ./setup.sh samples)";
@@ -270,7 +270,7 @@ TEST(EyeFissureHeads, MannequinDevilCorners)
   for(const char* name : corner_names) EXPECT_LT(nme_of(score, name), 0.075) << name;
 }
 
-TEST(EyeFissureHeads, SfmReferenceCorners)
+TEST(EyeFissureHeads, ACoarseSmoothFaceGivesItsCorners)
 {
   const fs::path path = fs::path(HF_SHARED_DATA_DIR) / "sfm_reference.obj";
   if(!fs::exists(path) || !ground_truth_present("sfm_reference")) GTEST_SKIP() << path << " or its ground truth is missing";
@@ -284,7 +284,7 @@ TEST(EyeFissureHeads, SfmReferenceCorners)
   for(const char* name : corner_names) EXPECT_LT(nme_of(score, name), 0.10) << name;
 }
 
-TEST(EyeFissureHeads, WaltHeadKeepsTheOpeningRule)
+TEST(EyeFissureHeads, EyeHolesKeepTheOpeningRule)
 {
   const fs::path path = fs::path(HF_SHARED_DATA_DIR) / "WaltHead.obj";
   if(!fs::exists(path) || !ground_truth_present("WaltHead")) GTEST_SKIP() << path << " or its ground truth is missing";

@@ -50,7 +50,7 @@ void seed_recipe_on(const std::string& path, Mesh& mesh, HF::Head_frame_estimate
 
 // The seed's recipe on the seed-like head: the issue's prototype found five components (eyes and
 // nose, mouth, both ears, horns and brow); the ears are the two regions far out on either side.
-TEST(ImportantAreas, SeedRecipeOnMannequinSeparatesBothEars)
+TEST(ImportantAreas, SeedRecipeSeparatesBothEarsOnASculptedHead)
 {
   const std::string path = std::string(HF_SAMPLES_DIR) + "/mannequin-devil.off";
   if(!std::filesystem::exists(path)) GTEST_SKIP() << path << " is missing (run ./setup.sh samples)";
@@ -93,7 +93,7 @@ TEST(ImportantAreas, SeedRecipeOnMannequinSeparatesBothEars)
 
 // The seed's recipe on a detailed scan with hair: the issue measured ~37 % of the vertices above
 // the average and one merged component. This records that limit of the exact recipe.
-TEST(ImportantAreas, SeedRecipeMergesTheDetailedWaltHead)
+TEST(ImportantAreas, SeedRecipeMergesADetailedHeadWithHair)
 {
   const std::string path = std::string(HF_SHARED_DATA_DIR) + "/WaltHead.obj";
   if(!std::filesystem::exists(path)) GTEST_SKIP() << path << " is missing (/work/shared/data)";

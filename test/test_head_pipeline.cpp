@@ -169,7 +169,7 @@ TEST(LandmarkScoring, MatchesTheDefinitions)
 // mannequin-devil: a clean sculpted head close to the seed's identikit models; every landmark of
 // the rules is found. The bounds are the measured errors with about 1.5x margin (the mesh and the
 // pipeline are deterministic; the margin absorbs small changes upstream, e.g. in the curvature).
-TEST(HeadPipeline, MannequinLandmarks)
+TEST(HeadPipeline, LandmarksOfASculptedHeadWithAnOpenMouth)
 {
   if(!fs::exists(mannequin_path)) GTEST_SKIP() << mannequin_path << " is missing (run ./setup.sh samples)";
   const Head_run run = run_on(mannequin_path);
@@ -212,7 +212,7 @@ TEST(HeadPipeline, MannequinLandmarks)
 // bound 1.4x). The ear areas merge with
 // the hair and neck; the ear shape rule (ear_points.h) finds the right ear top at 3.7 % IOD (the
 // ear bottoms and the left top are asserted in test_head_ear_points.cpp).
-TEST(HeadPipeline, WaltHeadEyeAndMouthCornersFromOpenings)
+TEST(HeadPipeline, EyeAndMouthCornersFromTheMeshOpenings)
 {
   const fs::path path = fs::path(HF_SHARED_DATA_DIR) / "WaltHead.obj";
   if(!fs::exists(path)) GTEST_SKIP() << path << " is missing (/work/shared/data)";

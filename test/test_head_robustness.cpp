@@ -223,7 +223,7 @@ Mesh rotated_scaled_translated(Mesh mesh)
 // and ears before the hull rule). Against the
 // ground truth all 26 landmarks are found at every resolution. Bounds: the measured spreads with
 // about 1.4x margin.
-TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
+TEST(HeadRobustness, SculptedHeadLandmarksAgreeAcrossResolutions)
 {
   if(!fs::exists(mannequin_path)) GTEST_SKIP() << mannequin_path << " is missing (run ./setup.sh samples)";
   if(!hf_test::ground_truth_present("mannequin-devil"))
@@ -337,7 +337,7 @@ TEST(HeadRobustness, MannequinLandmarksAgreeAcrossResolutions)
 // come from the shape of the head side (the ear areas merge with the hair) at every resolution: tops
 // within 8.5 % (left) and 11.6 % (right; 9.8 / 12.5 before the apex of the helix's arc), bottoms within 4.5 (left) and 7.2 % (right; 27.6 before the
 // root's refinement). Bounds: the measured spreads with about 1.4x margin.
-TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
+TEST(HeadRobustness, HeadWithHairLandmarksAgreeAcrossResolutions)
 {
   if(!fs::exists(walt_path)) GTEST_SKIP() << walt_path << " is missing (/work/shared/data)";
   const double iod = ground_truth_iod("WaltHead");
@@ -438,7 +438,7 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeAcrossResolutions)
 // weaker ones), ear tops 22.5 / 16.4 (the seed's table merged the whole head into one component, and
 // the ears came from the part standing out of the skull, whose top lies above the helix), all 53
 // 8.69 % on average, 15 within 5 %. Bounds: the measured spreads with about 1.4x margin.
-TEST(HeadRobustness, MannequinLandmarksAgreeWithACopyInsideTheSeedRange)
+TEST(HeadRobustness, SculptedHeadLandmarksAgreeWithACopyInsideTheSeedRange)
 {
   if(!fs::exists(mannequin_path)) GTEST_SKIP() << mannequin_path << " is missing (run ./setup.sh samples)";
   if(!hf_test::ground_truth_present("mannequin-devil"))
@@ -481,7 +481,7 @@ TEST(HeadRobustness, MannequinLandmarksAgreeWithACopyInsideTheSeedRange)
 // 36 % IOD apart and the ear middles, which follow them, 27 / 22 before the bottom had to lie at most
 // `max_lobe_behind_top` behind the top and within 0.05 L of the part (0.25 before); all 53 3.87 % on
 // average, 46 within 5 %.
-TEST(HeadRobustness, WaltHeadLandmarksAgreeWithItsTwiceSubdividedCopy)
+TEST(HeadRobustness, HeadWithHairLandmarksAgreeWithItsTwiceSubdividedCopy)
 {
   if(!fs::exists(walt_path)) GTEST_SKIP() << walt_path << " is missing (/work/shared/data)";
   const double iod = ground_truth_iod("WaltHead");
@@ -510,7 +510,7 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeWithItsTwiceSubdividedCopy)
 // started above an open mouth's rim and the middle one reached the subnasale; 52 with the new start
 // alone, the profile ending at the nose base: upper_lip_top_mid 5.2 %; 1.62 with the side planes'
 // profiles reaching the subnasale too)
-TEST(HeadRobustness, WaltHeadLandmarksAgreeWithASameEdgeIsotropicCopy)
+TEST(HeadRobustness, HeadWithHairLandmarksAgreeWithASameEdgeIsotropicCopy)
 {
   if(!fs::exists(walt_path)) GTEST_SKIP() << walt_path << " is missing (/work/shared/data)";
   const double iod = ground_truth_iod("WaltHead");
@@ -534,7 +534,7 @@ TEST(HeadRobustness, WaltHeadLandmarksAgreeWithASameEdgeIsotropicCopy)
 // the right eye's inner sixth lid points were 6.6 / 5.6 % apart); the left nostril is 1.3 % (6.6 when
 // its feature vertex, 1.27 half widths out on the Loop-twice copy, went to the alar-base fallback
 // beyond 1.25). Against the ground truth the medians are 4.97 / 4.39 / 4.36 %.
-TEST(HeadRobustness, MannequinLandmarksAgreeWithItsTwiceSubdividedCopy)
+TEST(HeadRobustness, SculptedHeadLandmarksAgreeWithItsTwiceSubdividedCopy)
 {
   if(!fs::exists(mannequin_path)) GTEST_SKIP() << mannequin_path << " is missing (run ./setup.sh samples)";
   if(!hf_test::ground_truth_present("mannequin-devil"))

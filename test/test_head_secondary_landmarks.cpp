@@ -282,7 +282,7 @@ TEST(SecondaryControlPoints, RejectsInconsistentInput)
 // The real heads: the secondary points hang from the primary ones, so their errors include the
 // primary corners' errors (printed by test_head_pipeline); the bounds are the measured errors
 // of this pipeline with head room, see the comments.
-TEST(SecondaryControlPoints, MannequinDevil)
+TEST(SecondaryControlPoints, AllFoundOnACompleteSculptedHead)
 {
   const fs::path path = fs::path(HF_SAMPLES_DIR) / "mannequin-devil.off";
   if(!fs::exists(path)) GTEST_SKIP() << path << " is missing (run ./setup.sh samples)";
@@ -314,7 +314,7 @@ TEST(SecondaryControlPoints, MannequinDevil)
   for(const std::string& name : HF::secondary_control_point_names()) EXPECT_NE(run.predicted.find(name), nullptr) << name;
 }
 
-TEST(SecondaryControlPoints, WaltHead)
+TEST(SecondaryControlPoints, OnAHeadWithEyeAndMouthHoles)
 {
   const fs::path path = fs::path(HF_SHARED_DATA_DIR) / "WaltHead.obj";
   if(!fs::exists(path)) GTEST_SKIP() << path << " is missing (/work/shared/data)";
@@ -341,7 +341,7 @@ TEST(SecondaryControlPoints, WaltHead)
   }
 }
 
-TEST(SecondaryControlPoints, SfmReference)
+TEST(SecondaryControlPoints, OnAFaceOnlyMeshWithoutEars)
 {
   const fs::path path = fs::path(HF_SHARED_DATA_DIR) / "sfm_reference.obj";
   if(!fs::exists(path)) GTEST_SKIP() << path << " is missing (/work/shared/data)";
